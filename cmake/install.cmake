@@ -1,0 +1,2 @@
+# Installation and the CMake package (find_package(submoments)).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,499 @@
+#include "forms.hpp"
+
+#include "dixon.hpp"
+#include "modular.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numeric>
+#include <optional>
+
+namespace generator {
+
+namespace {
+
+// Two primes below 2^31; the second is used when the first divides something it must not.
+constexpr std::uint64_t first_prime = 2147483647;   // 2^31 - 1
+constexpr std::uint64_t second_prime = 2147483629;  // 2^31 - 19
+
+std::size_t power(std::size_t base, int exponent) {
+    std::size_t r = 1;
+    for (int i = 0; i < exponent; ++i) r *= base;
+    return r;
+}
+
+std::string where(const scheme_spec& scheme, int degree) {
+    return scheme.stem + ", degree " + std::to_string(degree) + ": ";
+}
+
+using integer_matrix = std::vector<std::vector<std::int64_t>>;  // m x m
+
+/// S^h scaled by the mask's common denominator, so that its entries are integers.
+struct scaled_refinement {
+    std::int64_t scale = 1;
+    integer_matrix s[2];
+};
+
+scaled_refinement scale_refinement(const std::vector<mpq_class>& mask) {
+    const auto matrices = refinement_matrices(mask);
+    mpz_class scale = 1;
+    for (const auto& a : mask) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), a.get_den().get_mpz_t());
+    if (!scale.fits_slong_p() || scale > 1 << 20)
+        throw generation_error("the mask's common denominator " + scale.get_str() + " is too large");
+    scaled_refinement r;
+    r.scale = scale.get_si();
+    const std::size_t m = matrices[0].size();
+    for (int h = 0; h < 2; ++h) {
+        r.s[h].assign(m, std::vector<std::int64_t>(m));
+        for (std::size_t i = 0; i < m; ++i)
+            for (std::size_t j = 0; j < m; ++j) {
+                mpq_class v = matrices[h][i][j] * scale;
+                r.s[h][i][j] = mpz_class(v.get_num()).get_si();
+            }
+    }
+    return r;
+}
+
+/// Calls f(tuple) for every ordered tuple in [0, m)^length.
+template <class F>
+void for_each_tuple(int m, int length, F&& f) {
+    std::vector<int> t(static_cast<std::size_t>(length), 0);
+    while (true) {
+        f(t);
+        int l = length - 1;
+        while (l >= 0 && t[static_cast<std::size_t>(l)] == m - 1) t[static_cast<std::size_t>(l--)] = 0;
+        if (l < 0) return;
+        ++t[static_cast<std::size_t>(l)];
+    }
+}
+
+/// Rows of s^(d+2) E on the reduced index: A_u = sum_v E[u][v] A_v (Corollary 1).
+std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> invariance_rows(const reduced_index& index,
+                                                                              const scaled_refinement& r) {
+    const int m = index.support(), d = index.degree();
+    std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> rows(index.size());
+    std::vector<std::int64_t> by_multiset(index.multiset_count());
+    std::vector<std::int64_t> row(index.size());
+    std::vector<std::size_t> touched;
+    for (std::size_t target = 0; target < index.multiset_count(); ++target) {
+        const std::vector<int>& in = index.multiset(target);
+        // For each h: c(alpha) = sum over orderings a of alpha of prod_l S^h[a_l][in_l].
+        std::vector<std::vector<std::int64_t>> c(2);
+        for (int h = 0; h < 2; ++h) {
+            std::fill(by_multiset.begin(), by_multiset.end(), 0);
+            for_each_tuple(m, d + 1, [&](const std::vector<int>& a) {
+                std::int64_t product = 1;
+                for (int l = 0; l <= d && product != 0; ++l) product *= r.s[h][a[l]][in[l]];
+                if (product != 0) by_multiset[index.rank_of_unsorted(a.data())] += product;
+            });
+            c[h] = by_multiset;
+        }
+        for (int j = 0; j < m; ++j) {
+            for (int h = 0; h < 2; ++h)
+                for (std::size_t alpha = 0; alpha < index.multiset_count(); ++alpha) {
+                    if (c[h][alpha] == 0) continue;
+                    for (int b = 0; b < m; ++b) {
+                        const std::int64_t v = c[h][alpha] * r.s[h][b][j];
+                        if (v == 0) continue;
+                        const std::size_t column = index.id(alpha, b);
+                        if (row[column] == 0) touched.push_back(column);
+                        row[column] += v;
+                    }
+                }
+            auto& out = rows[index.id(target, j)];
+            std::sort(touched.begin(), touched.end());
+            for (std::size_t column : touched)
+                if (row[column] != 0) out.emplace_back(column, row[column]);
+            for (std::size_t column : touched) row[column] = 0;
+            touched.clear();
+        }
+    }
+    return rows;
+}
+
+/// The reduced unknowns restricted to tensors with A_u = sign * A_mirror(u).
+struct mirrored_space {
+    std::vector<std::size_t> representative;  // reduced id of each unknown
+    std::vector<std::ptrdiff_t> unknown_of;   // reduced id -> unknown, or -1 when forced to zero
+    std::vector<int> sign_of;                 // reduced id -> +1 / -1 relative to its unknown
+};
+
+mirrored_space mirror_space(const reduced_index& index, int sign) {
+    mirrored_space space;
+    space.unknown_of.assign(index.size(), -1);
+    space.sign_of.assign(index.size(), 0);
+    for (std::size_t u = 0; u < index.size(); ++u) {
+        const std::size_t partner = index.mirror(u);
+        if (u > partner) continue;
+        if (u == partner && sign < 0) continue;  // antisymmetric: a fixed entry is zero
+        const auto k = static_cast<std::ptrdiff_t>(space.representative.size());
+        space.representative.push_back(u);
+        space.unknown_of[u] = k;
+        space.sign_of[u] = 1;
+        space.unknown_of[partner] = k;
+        space.sign_of[partner] = u == partner ? 1 : sign;
+    }
+    return space;
+}
+
+/// (s^(d+2) E - s^(d+2) I) restricted to a mirrored space, one row per unknown.
+sparse_integer_matrix restricted_system(const std::vector<std::vector<std::pair<std::size_t, std::int64_t>>>& rows,
+                                        const mirrored_space& space, std::int64_t diagonal) {
+    sparse_integer_matrix b;
+    const std::size_t n = space.representative.size();
+    b.columns = n;
+    b.rows.resize(n);
+    std::vector<std::int64_t> dense(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        std::fill(dense.begin(), dense.end(), 0);
+        for (const auto& [column, value] : rows[space.representative[k]]) {
+            const std::ptrdiff_t unknown = space.unknown_of[column];
+            if (unknown >= 0) dense[static_cast<std::size_t>(unknown)] += space.sign_of[column] * value;
+        }
+        dense[k] -= diagonal;
+        for (std::size_t c = 0; c < n; ++c)
+            if (dense[c] != 0) b.rows[k].push_back({c, dense[c]});
+    }
+    return b;
+}
+
+template <std::uint64_t P>
+residue_matrix to_residues(const sparse_integer_matrix& b) {
+    residue_matrix m;
+    m.size = b.rows.size();
+    m.entries.assign(m.size * m.size, 0);
+    for (std::size_t r = 0; r < m.size; ++r)
+        for (const auto& e : b.rows[r]) m.row(r)[e.column] = static_cast<std::uint32_t>(modular<P>::from_signed(e.value));
+    return m;
+}
+
+template <std::uint64_t P>
+std::optional<std::vector<std::vector<mpq_class>>> nullspace_with(const sparse_integer_matrix& b,
+                                                                   std::size_t expected_dimension,
+                                                                   std::size_t& dimension_found) {
+    const echelon_shape shape = row_echelon<P>(to_residues<P>(b));
+    dimension_found = shape.free_columns.size();
+    if (dimension_found != expected_dimension) return std::nullopt;
+    // Square, nonsingular subsystem on the pivot rows and columns; free columns move right.
+    std::vector<std::ptrdiff_t> position(b.columns, -1);
+    for (std::size_t k = 0; k < shape.pivot_columns.size(); ++k)
+        position[shape.pivot_columns[k]] = static_cast<std::ptrdiff_t>(k);
+    sparse_integer_matrix sub;
+    sub.columns = shape.pivot_columns.size();
+    std::vector<std::vector<std::int64_t>> rhs(shape.free_columns.size(),
+                                               std::vector<std::int64_t>(shape.pivot_rows.size(), 0));
+    for (std::size_t r = 0; r < shape.pivot_rows.size(); ++r) {
+        std::vector<sparse_integer_matrix::entry> row;
+        for (const auto& e : b.rows[shape.pivot_rows[r]]) {
+            if (position[e.column] >= 0) {
+                row.push_back({static_cast<std::size_t>(position[e.column]), e.value});
+                continue;
+            }
+            for (std::size_t f = 0; f < shape.free_columns.size(); ++f)
+                if (shape.free_columns[f] == e.column) rhs[f][r] = -e.value;
+        }
+        sub.rows.push_back(std::move(row));
+    }
+    auto solved = dixon_solve<P>(sub, rhs);
+    if (!solved) return std::nullopt;
+    std::vector<std::vector<mpq_class>> basis;
+    for (std::size_t f = 0; f < shape.free_columns.size(); ++f) {
+        std::vector<mpq_class> v(b.columns, 0);
+        for (std::size_t k = 0; k < shape.pivot_columns.size(); ++k) v[shape.pivot_columns[k]] = (*solved)[f][k];
+        v[shape.free_columns[f]] = 1;
+        basis.push_back(std::move(v));
+    }
+    return basis;
+}
+
+template <std::uint64_t P>
+std::size_t nullity(const sparse_integer_matrix& b) {
+    return row_echelon<P>(to_residues<P>(b)).free_columns.size();
+}
+
+/// Rational vector -> common denominator and integer numerators, in lowest terms.
+integer_vector to_integers(const std::vector<mpq_class>& v) {
+    integer_vector r;
+    for (const auto& x : v) mpz_lcm(r.denominator.get_mpz_t(), r.denominator.get_mpz_t(), x.get_den().get_mpz_t());
+    r.numerators.reserve(v.size());
+    for (const auto& x : v) r.numerators.push_back(x.get_num() * (r.denominator / x.get_den()));
+    return r;
+}
+
+/// Which corner of the calibration polygon P_c (each corner m-1 times) point k is.
+struct calibration_polygon {
+    int m;
+    std::size_t size() const { return 4 * static_cast<std::size_t>(m - 1); }
+    int corner(std::size_t k) const { return static_cast<int>((k % size()) / static_cast<std::size_t>(m - 1)); }
+    int x(std::size_t k) const { const int c = corner(k); return c == 1 || c == 2; }
+    int y(std::size_t k) const { const int c = corner(k); return c == 2 || c == 3; }
+};
+
+/// count_p[u]: how often the monomial of reduced entry u is 1 on P_c, over facets and orderings;
+/// M_{p,q}(P_c) = sum_u A_u count_p[u] / (p+1).
+std::vector<std::vector<long>> calibration_counts(const reduced_index& index) {
+    const int m = index.support(), d = index.degree();
+    const calibration_polygon square{m};
+    std::vector<std::vector<long>> counts(static_cast<std::size_t>(d + 1), std::vector<long>(index.size(), 0));
+    for (std::size_t k = 0; k < square.size(); ++k)
+        for_each_tuple(m, d + 1, [&](const std::vector<int>& a) {
+            const std::size_t rank = index.rank_of_unsorted(a.data());
+            for (int p = 0; p <= d; ++p) {
+                bool one = true;
+                for (int l = 0; l <= d && one; ++l) one = l <= p ? square.x(k + a[l]) : square.y(k + a[l]);
+                if (!one) continue;
+                for (int j = 0; j < m; ++j)
+                    if (square.y(k + static_cast<std::size_t>(j))) ++counts[p][index.id(rank, j)];
+            }
+        });
+    return counts;
+}
+
+/// The full tensor (all m^(d+2) entries, i_1 most significant) of a reduced one.
+std::vector<mpz_class> full_tensor(const reduced_index& index, const std::vector<mpz_class>& reduced) {
+    const int m = index.support(), d = index.degree();
+    std::vector<mpz_class> full;
+    full.reserve(power(static_cast<std::size_t>(m), d + 2));
+    for_each_tuple(m, d + 2, [&](const std::vector<int>& i) {
+        full.push_back(reduced[index.id(index.rank_of_unsorted(i.data()), i[static_cast<std::size_t>(d + 1)])]);
+    });
+    return full;
+}
+
+/// Whether sum_h (S^h)^T x .. x (S^h)^T T = T, checked on the full tensor by mode products.
+bool invariant(const reduced_index& index, const scaled_refinement& r, const std::vector<mpz_class>& reduced) {
+    const int m = index.support(), d = index.degree();
+    const std::vector<mpz_class> tensor = full_tensor(index, reduced);
+    std::vector<mpz_class> total(tensor.size(), 0);
+    for (int h = 0; h < 2; ++h) {
+        std::vector<mpz_class> t = tensor, next(tensor.size());
+        for (int axis = 0; axis < d + 2; ++axis) {
+            const std::size_t stride = power(static_cast<std::size_t>(m), d + 1 - axis);
+            for (std::size_t flat = 0; flat < t.size(); ++flat) {
+                const std::size_t i = (flat / stride) % static_cast<std::size_t>(m);
+                const std::size_t base = flat - i * stride;
+                mpz_class& out = next[flat];
+                out = 0;
+                for (int a = 0; a < m; ++a) {
+                    const std::int64_t s = r.s[h][static_cast<std::size_t>(a)][i];
+                    const mpz_class& v = t[base + static_cast<std::size_t>(a) * stride];
+                    if (s > 0) mpz_addmul_ui(out.get_mpz_t(), v.get_mpz_t(), static_cast<unsigned long>(s));
+                    if (s < 0) mpz_submul_ui(out.get_mpz_t(), v.get_mpz_t(), static_cast<unsigned long>(-s));
+                }
+            }
+            std::swap(t, next);
+        }
+        for (std::size_t k = 0; k < t.size(); ++k) total[k] += t[k];
+    }
+    mpz_class scale;
+    mpz_ui_pow_ui(scale.get_mpz_t(), static_cast<unsigned long>(r.scale), static_cast<unsigned long>(d + 2));
+    for (std::size_t k = 0; k < tensor.size(); ++k)
+        if (total[k] != scale * tensor[k]) return false;
+    return true;
+}
+
+/// Global forms of M_{p,q}, p = 0..d, of a reduced tensor: every ordered entry's monomial,
+/// shifted so that its smallest offset is 0. Numerators over denominator * lcm(1..d+1).
+std::vector<global_form> global_forms(const reduced_index& index, const std::vector<mpz_class>& reduced,
+                                      long& denominator_factor) {
+    const int m = index.support(), d = index.degree();
+    long l = 1;
+    for (long k = 1; k <= d + 1; ++k) l = std::lcm(l, k);
+    denominator_factor = l;
+    std::vector<global_form> forms(static_cast<std::size_t>(d + 1));
+    std::vector<std::uint8_t> offsets(static_cast<std::size_t>(d + 2));
+    for_each_tuple(m, d + 2, [&](const std::vector<int>& i) {
+        const mpz_class& a = reduced[index.id(index.rank_of_unsorted(i.data()), i[static_cast<std::size_t>(d + 1)])];
+        if (a == 0) return;
+        const int low = *std::min_element(i.begin(), i.end());
+        for (int p = 0; p <= d; ++p) {
+            for (int k = 0; k < d + 2; ++k) offsets[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(i[static_cast<std::size_t>(k)] - low);
+            std::sort(offsets.begin(), offsets.begin() + p + 1);
+            std::sort(offsets.begin() + p + 1, offsets.end());
+            forms[static_cast<std::size_t>(p)][offsets] += a * (l / (p + 1));
+        }
+    });
+    for (auto& form : forms)
+        for (auto it = form.begin(); it != form.end();) it = it->second == 0 ? form.erase(it) : std::next(it);
+    return forms;
+}
+
+/// M_{p,q} of the calibration polygon from a global form (numerators over `denominator`).
+mpq_class evaluate_on_square(const global_form& form, int m, int p, const mpz_class& denominator) {
+    const calibration_polygon square{m};
+    mpz_class sum = 0;
+    for (std::size_t k = 0; k < square.size(); ++k)
+        for (const auto& [offsets, numerator] : form) {
+            bool one = true;
+            for (std::size_t s = 0; s < offsets.size() && one; ++s)
+                one = static_cast<int>(s) <= p ? square.x(k + offsets[s]) : square.y(k + offsets[s]);
+            if (one) sum += numerator;
+        }
+    mpq_class r(sum, denominator);
+    r.canonicalize();
+    return r;
+}
+
+}  // namespace
+
+reduced_index::reduced_index(int support, int degree) : m_(support), d_(degree) {
+    rank_by_key_.assign(power(static_cast<std::size_t>(m_), d_ + 1), std::numeric_limits<std::size_t>::max());
+    std::vector<int> t(static_cast<std::size_t>(d_ + 1), 0);
+    while (true) {
+        std::size_t key = 0;
+        for (int v : t) key = key * static_cast<std::size_t>(m_) + static_cast<std::size_t>(v);
+        rank_by_key_[key] = multisets_.size();
+        multisets_.push_back(t);
+        int l = d_;
+        while (l >= 0 && t[static_cast<std::size_t>(l)] == m_ - 1) --l;
+        if (l < 0) break;
+        const int v = t[static_cast<std::size_t>(l)] + 1;
+        for (int k = l; k <= d_; ++k) t[static_cast<std::size_t>(k)] = v;
+    }
+}
+
+std::size_t reduced_index::rank_of_unsorted(const int* indices) const {
+    int sorted[16];
+    std::copy(indices, indices + d_ + 1, sorted);
+    std::sort(sorted, sorted + d_ + 1);
+    std::size_t key = 0;
+    for (int l = 0; l <= d_; ++l) key = key * static_cast<std::size_t>(m_) + static_cast<std::size_t>(sorted[l]);
+    return rank_by_key_[key];
+}
+
+std::size_t reduced_index::mirror(std::size_t id) const {
+    const std::vector<int>& in = multisets_[id / static_cast<std::size_t>(m_)];
+    int mirrored[16];
+    for (int l = 0; l <= d_; ++l) mirrored[l] = m_ - 1 - in[static_cast<std::size_t>(l)];
+    const int j = static_cast<int>(id % static_cast<std::size_t>(m_));
+    return this->id(rank_of_unsorted(mirrored), m_ - 1 - j);
+}
+
+std::vector<std::vector<std::vector<mpq_class>>> refinement_matrices(const std::vector<mpq_class>& mask) {
+    const int m = static_cast<int>(mask.size()) - 1;
+    auto a = [&](int j) { return j < 0 || j > m ? mpq_class(0) : mask[static_cast<std::size_t>(j)]; };
+    std::vector<std::vector<std::vector<mpq_class>>> s(2, std::vector<std::vector<mpq_class>>(
+                                                              static_cast<std::size_t>(m), std::vector<mpq_class>(static_cast<std::size_t>(m))));
+    // With 1-based r, i: S1[r][i] = a(m + r - 2i), S2[r][i] = a(m + r + 1 - 2i).
+    for (int h = 0; h < 2; ++h)
+        for (int r = 0; r < m; ++r)
+            for (int i = 0; i < m; ++i) s[h][r][i] = a(m - 1 + r - 2 * i + h);
+    return s;
+}
+
+degree_forms solve_degree(const scheme_spec& scheme, int degree) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string problem = mask_problem(scheme.mask);
+    if (!problem.empty()) throw generation_error(where(scheme, degree) + problem);
+    if (degree < 0 || degree > 4) throw generation_error(where(scheme, degree) + "degrees 0 to 4 are supported");
+    const int m = scheme.support();
+    const reduced_index index(m, degree);
+    const scaled_refinement r = scale_refinement(scheme.mask);
+    const auto rows = invariance_rows(index, r);
+    mpz_class diagonal_z;
+    mpz_ui_pow_ui(diagonal_z.get_mpz_t(), static_cast<unsigned long>(r.scale), static_cast<unsigned long>(degree + 2));
+    const std::int64_t diagonal = diagonal_z.get_si();
+
+    // The integral solution is antisymmetric under the mirror i -> m-1-i (the mask is
+    // symmetric), and so is the gauge; solve there, and show the symmetric part is trivial.
+    const mirrored_space odd = mirror_space(index, -1), even = mirror_space(index, +1);
+    const sparse_integer_matrix odd_system = restricted_system(rows, odd, diagonal);
+    const sparse_integer_matrix even_system = restricted_system(rows, even, diagonal);
+
+    std::size_t odd_nullity = 0;
+    auto basis = nullspace_with<first_prime>(odd_system, 2, odd_nullity);
+    if (!basis) basis = nullspace_with<second_prime>(odd_system, 2, odd_nullity);
+    if (!basis)
+        throw generation_error(where(scheme, degree) + "the nullspace of E - I (antisymmetric part) has dimension " +
+                               std::to_string(odd_nullity) + ", expected 2 (the moment and the gauge)");
+    std::size_t even_nullity = nullity<first_prime>(even_system);
+    if (even_nullity != 0) even_nullity = nullity<second_prime>(even_system);
+    if (even_nullity != 0)
+        throw generation_error(where(scheme, degree) + "the nullspace of E - I has a symmetric part of dimension " +
+                               std::to_string(even_nullity) + ", expected 0");
+
+    // Back to the reduced index.
+    std::vector<std::vector<mpq_class>> vectors;
+    for (const auto& v : *basis) {
+        std::vector<mpq_class> full(index.size(), 0);
+        for (std::size_t u = 0; u < index.size(); ++u)
+            if (odd.unknown_of[u] >= 0) full[u] = odd.sign_of[u] * v[static_cast<std::size_t>(odd.unknown_of[u])];
+        vectors.push_back(std::move(full));
+    }
+
+    // Calibration on the unit square, for every p + q = d at once.
+    const auto counts = calibration_counts(index);
+    auto calibrate = [&](const std::vector<mpq_class>& v, int p) {
+        mpq_class sum = 0;
+        for (std::size_t u = 0; u < v.size(); ++u)
+            if (counts[p][u] != 0 && v[u] != 0) sum += v[u] * counts[p][u];
+        return mpq_class(sum / (p + 1));
+    };
+    std::vector<mpq_class> c0, c1, target;
+    for (int p = 0; p <= degree; ++p) {
+        c0.push_back(calibrate(vectors[0], p));
+        c1.push_back(calibrate(vectors[1], p));
+        target.push_back(mpq_class(1, (p + 1) * (degree - p + 1)));
+    }
+    int pick = 0;
+    while (pick <= degree && c0[pick] == 0 && c1[pick] == 0) ++pick;
+    if (pick > degree) throw generation_error(where(scheme, degree) + "the nullspace gives zero on the unit square");
+    auto combine = [&](const mpq_class& a, const mpq_class& b) {
+        std::vector<mpq_class> v(index.size());
+        for (std::size_t u = 0; u < v.size(); ++u) v[u] = a * vectors[0][u] + b * vectors[1][u];
+        return v;
+    };
+    std::vector<mpq_class> gauge = combine(c1[pick], -c0[pick]);
+    std::vector<mpq_class> moment = c0[pick] != 0 ? combine(target[pick] / c0[pick], 0) : combine(0, target[pick] / c1[pick]);
+    for (int p = 0; p <= degree; ++p) {
+        if (calibrate(gauge, p) != 0 || calibrate(moment, p) != target[p])
+            throw generation_error(where(scheme, degree) + "calibration for p = " + std::to_string(p) +
+                                   " is inconsistent with p = " + std::to_string(pick));
+    }
+
+    // Gauge rule: A vanishes at the lexicographically first full index where X does not.
+    degree_forms out;
+    out.degree = degree;
+    for_each_tuple(m, degree + 2, [&](const std::vector<int>& i) {
+        if (!out.gauge_index.empty()) return;
+        if (gauge[index.id(index.rank_of_unsorted(i.data()), i[static_cast<std::size_t>(degree + 1)])] != 0) out.gauge_index = i;
+    });
+    if (out.gauge_index.empty()) throw generation_error(where(scheme, degree) + "the gauge direction is zero");
+    const std::size_t g = index.id(index.rank_of_unsorted(out.gauge_index.data()), out.gauge_index.back());
+    const mpq_class gauge_scale = -1 / gauge[g];
+    for (auto& v : gauge) v *= gauge_scale;
+    const mpq_class shift = moment[g];
+    for (std::size_t u = 0; u < moment.size(); ++u) moment[u] += shift * gauge[u];
+    out.tensor = to_integers(moment);
+    out.gauge = to_integers(gauge);
+    out.unknowns = odd.representative.size();
+
+    // Exact checks, each by a route other than the one that produced the numbers.
+    if (!invariant(index, r, out.tensor.numerators))
+        throw generation_error(where(scheme, degree) + "the tensor A is not invariant under subdivision");
+    if (!invariant(index, r, out.gauge.numerators))
+        throw generation_error(where(scheme, degree) + "the gauge direction X is not invariant under subdivision");
+    long factor = 1;
+    out.moments = global_forms(index, out.tensor.numerators, factor);
+    out.moment_denominator = out.tensor.denominator * factor;
+    for (int p = 0; p <= degree; ++p)
+        if (evaluate_on_square(out.moments[p], m, p, out.moment_denominator) != target[p])
+            throw generation_error(where(scheme, degree) + "the global form misses the unit square's M_{" +
+                                   std::to_string(p) + "," + std::to_string(degree - p) + "}");
+    long unused = 1;
+    for (const auto& form : global_forms(index, out.gauge.numerators, unused))
+        if (!form.empty()) throw generation_error(where(scheme, degree) + "the gauge direction has a nonzero global form");
+    // Lowest terms for the global form.
+    mpz_class common = out.moment_denominator;
+    for (const auto& form : out.moments)
+        for (const auto& term : form) mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), term.second.get_mpz_t());
+    out.moment_denominator /= common;
+    for (auto& form : out.moments)
+        for (auto& term : form) term.second /= common;
+
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+}  // namespace generator
