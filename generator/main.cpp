@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -43,6 +44,7 @@ bool write_file(const std::string& path, const std::string& text) {
 int main(int argc, char** argv) {
     std::string out_dir, mask_text, name, tension;
     std::vector<std::string> wanted;
+    bool has_mask = false;
     int degree = -1;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -56,7 +58,10 @@ int main(int argc, char** argv) {
             const std::string d = value();
             if (d.size() != 1 || d[0] < '0' || d[0] > '4') fail("--degree takes 0 to 4, not \"" + d + "\"");
             degree = d[0] - '0';
-        } else if (arg == "--mask") mask_text = value();
+        } else if (arg == "--mask") {
+            mask_text = value();
+            has_mask = true;
+        }
         else if (arg == "--name") name = stem_of(value());
         else if (arg == "--tension") tension = value();
         else if (arg == "--help" || arg == "-h") {
@@ -67,7 +72,7 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) fail(std::string("--out DIR is required\n") + usage);
 
     std::vector<generator::scheme_spec> schemes;
-    if (!mask_text.empty()) {
+    if (has_mask) {
         if (name.empty()) fail("--mask needs --name");
         const auto mask = generator::parse_mask(mask_text);
         if (!mask) fail("scheme " + name + ": malformed mask \"" + mask_text + "\" (want rationals like 1/4,3/4,3/4,1/4)");
@@ -104,6 +109,8 @@ int main(int argc, char** argv) {
             fail(e.what());
         }
         const generator::scheme_headers h = generator::emit_headers(scheme, forms);
+        std::error_code ignored;
+        std::filesystem::create_directories(out_dir, ignored);
         const std::string base = out_dir + "/" + scheme.stem;
         if (!write_file(base + ".hpp", h.tables) || !write_file(base + "_exact.hpp", h.exact) ||
             !write_file(base + "_tensor.hpp", h.tensor))

@@ -42,6 +42,7 @@ std::vector<scheme_spec> builtin_schemes() {
 
 std::optional<std::vector<mpq_class>> parse_mask(const std::string& text) {
     std::vector<mpq_class> mask;
+    if (text.empty()) return mask;  // empty: mask_problem says so
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {

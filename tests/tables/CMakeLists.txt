@@ -1,0 +1,43 @@
+# Tests of the generated tables (issue: exact generator). They need GMP, not the library.
+find_library(SUBMOMENTS_TEST_GMP gmp REQUIRED)
+find_library(SUBMOMENTS_TEST_GMPXX gmpxx REQUIRED)
+
+add_executable(submoments-table-tests
+  table_access.cpp paper_tensors.cpp table_invariance.cpp global_form.cpp)
+target_link_libraries(submoments-table-tests PRIVATE
+  submoments::submoments submoments_test_main ${SUBMOMENTS_TEST_GMPXX} ${SUBMOMENTS_TEST_GMP})
+submoments_strict_warnings(submoments-table-tests)
+# Exact arithmetic on big tensors: keep it optimised in every build type.
+target_compile_options(submoments-table-tests PRIVATE -O2)
+catch_discover_tests(submoments-table-tests TEST_PREFIX "tables: ")
+
+if(TARGET submoments-generate)
+  # The checked-in tables are exactly what the generator writes now.
+  add_test(NAME tables.regenerated_equal_checked_in
+    COMMAND ${CMAKE_COMMAND}
+      -DGENERATOR=$<TARGET_FILE:submoments-generate>
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated
+      -DCHECKED_IN=${PROJECT_SOURCE_DIR}/include/submoments/tables
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
+  set_tests_properties(tables.regenerated_equal_checked_in PROPERTIES
+    LABELS "no-sanitize;slow" TIMEOUT 600)
+
+  # Masks that are not binary schemes the solver handles: a clear error, no table.
+  function(submoments_rejects name mask message)
+    add_test(NAME generator.rejects_${name}
+      COMMAND ${CMAKE_COMMAND}
+        -DGENERATOR=$<TARGET_FILE:submoments-generate>
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected
+        -DMASK=${mask} -DEXPECTED=${message}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_rejection.cmake)
+    set_tests_properties(generator.rejects_${name} PROPERTIES LABELS "no-sanitize")
+  endfunction()
+  submoments_rejects(empty_mask "" "the mask is empty")
+  submoments_rejects(empty_weight "1/2,,1/2" "malformed mask")
+  submoments_rejects(malformed_weight "1/4,3/x,3/4,1/4" "malformed mask")
+  submoments_rejects(weights_not_summing_to_2 "1/4,3/4,3/4,1/8" "weights sum to 15/8, not 2")
+  submoments_rejects(even_odd_sums_not_1 "1/2,1/4,1/2,1/4,1/2" "even weights sum to 3/2")
+  submoments_rejects(asymmetric_mask "1/8,3/4,7/8,1/4" "not symmetric")
+  submoments_rejects(mask_too_short "1,1" "fewer than 3 weights")
+  submoments_rejects(unexpected_nullspace_dimension "1,0,0,1" "nullspace of E - I")
+endif()

@@ -1,0 +1,76 @@
+#pragma once
+// Uniform access to the three generated headers of every scheme, for the table tests.
+// Only reads the data; every check lives in the tests.
+
+#include <gmpxx.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace table_test {
+
+/// The number pool of one generated exact header.
+struct numbers {
+    const std::uint64_t* limbs;
+    const std::uint32_t* begin;
+    const bool* negative;
+
+    mpz_class operator[](std::size_t i) const {
+        mpz_class v;
+        mpz_import(v.get_mpz_t(), begin[i + 1] - begin[i], -1, sizeof(std::uint64_t), 0, 0, limbs + begin[i]);
+        return negative[i] ? mpz_class(-v) : v;
+    }
+};
+
+struct scheme_tables {
+    const char* stem;
+    int support;
+    int max_degree;
+    int term_width;
+    // <stem>.hpp
+    const std::int64_t* mask_numerators;
+    std::int64_t mask_denominator;
+    std::size_t term_count;
+    const std::uint32_t* term_begin;
+    const std::uint8_t* term_offsets;  // term_count rows of term_width
+    const double* term_coefficients;
+    // <stem>_exact.hpp
+    numbers exact_numbers;
+    std::size_t exact_term_count;
+    const std::uint32_t* exact_term_begin;
+    const std::uint8_t* exact_term_offsets;
+    const std::uint32_t* term_numerator;
+    const std::uint32_t* degree_denominator;
+    // <stem>_tensor.hpp
+    numbers tensor_numbers;
+    const std::uint32_t* tensor_begin;
+    const std::uint32_t* tensor_numerator;
+    const std::uint32_t* tensor_denominator;
+    const std::uint32_t* gauge_numerator;
+    const std::uint32_t* gauge_denominator;
+    const std::uint8_t* gauge_index;  // max_degree + 1 rows of max_degree + 2
+
+    int moment_count() const { return (max_degree + 1) * (max_degree + 2) / 2; }
+    mpq_class mask(int j) const { return j < 0 || j > support ? mpq_class(0) : mpq_class(mask_numerators[j], mask_denominator); }
+    /// Exact coefficient of global-form term t, whose moment has degree d.
+    mpq_class exact_coefficient(std::size_t t, int d) const {
+        mpq_class c(exact_numbers[term_numerator[t]], exact_numbers[degree_denominator[d]]);
+        c.canonicalize();
+        return c;
+    }
+};
+
+/// A^(d) or X^(d) as integer numerators (reduced storage) over one denominator.
+struct stored_tensor {
+    std::vector<mpz_class> numerators;
+    mpz_class denominator;
+};
+
+stored_tensor tensor_of(const scheme_tables& s, int degree, bool gauge);
+
+/// The seven schemes in the library's order.
+const std::vector<scheme_tables>& all_schemes();
+const scheme_tables& scheme_named(const char* stem);
+
+}  // namespace table_test
