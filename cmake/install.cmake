@@ -1,2 +1,44 @@
-# Installation and the CMake package (find_package(submoments)).
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Installation and the CMake package:
+#   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen])
+# gives submoments::submoments (headers, standard library only) and, when asked for,
+# submoments::rational (adds GMP's gmpxx and gmp) and submoments::eigen (adds Eigen3::Eigen).
+include(CMakePackageConfigHelpers)
+
+# The optional targets in the build tree too (tests, command line tool), where their
+# dependency is present.
+find_path(SUBMOMENTS_GMPXX_INCLUDE_DIR gmpxx.h)
+find_library(SUBMOMENTS_GMPXX_LIBRARY gmpxx)
+find_library(SUBMOMENTS_GMP_LIBRARY gmp)
+if(SUBMOMENTS_GMPXX_INCLUDE_DIR AND SUBMOMENTS_GMPXX_LIBRARY AND SUBMOMENTS_GMP_LIBRARY)
+  add_library(submoments_rational INTERFACE)
+  add_library(submoments::rational ALIAS submoments_rational)
+  target_include_directories(submoments_rational INTERFACE ${SUBMOMENTS_GMPXX_INCLUDE_DIR})
+  target_link_libraries(submoments_rational INTERFACE submoments
+    ${SUBMOMENTS_GMPXX_LIBRARY} ${SUBMOMENTS_GMP_LIBRARY})
+endif()
+find_package(Eigen3 3.3 CONFIG QUIET)
+if(TARGET Eigen3::Eigen)
+  add_library(submoments_eigen INTERFACE)
+  add_library(submoments::eigen ALIAS submoments_eigen)
+  target_link_libraries(submoments_eigen INTERFACE submoments Eigen3::Eigen)
+endif()
+
+set(SUBMOMENTS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/submoments
+  CACHE STRING "Where the submoments package configuration is installed")
+
+# The headers, without the per-facet tensors (test data only).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "*_tensor.hpp" EXCLUDE)
+install(TARGETS submoments EXPORT submoments-targets)
+install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+
+configure_package_config_file(cmake/submoments-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
+  INSTALL_DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+# Headers only: the same package serves every architecture.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
+  DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})

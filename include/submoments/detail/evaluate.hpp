@@ -1,0 +1,142 @@
+#pragma once
+// The evaluation pipeline shared by all public functions: check the input, pick a reference
+// point, contract the table in the local frame. The arithmetic is chosen by `evaluator<T>`
+// (float/double here; rational.hpp adds mpq_class).
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
+#include "../status.hpp"
+#include "contract.hpp"
+#include "moment_index.hpp"
+#include "points.hpp"
+
+namespace submoments::detail {
+
+/// The double table of a scheme (schemes.hpp binds one per tag).
+template <class Scheme>
+struct double_table;
+
+/// Raw moments about a reference point r near the curve, in the arithmetic type C.
+template <class C, int D>
+struct local_moments {
+    submoments::status state = status::ok;
+    C ref_x = 0;
+    C ref_y = 0;
+    C m[moment_count(D)] = {};
+
+    const C& operator()(int p, int q) const { return m[moment_index(p, q)]; }
+};
+
+/// How coordinates of type T are evaluated; the primary template rejects T.
+template <class T, class = void>
+struct evaluator {
+    static constexpr bool supported = false;
+};
+
+/// float, double, long double. Float is computed in double: the tables' coefficients are
+/// doubles, and the error then stays at the rounding of the results.
+template <class T>
+struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
+    static constexpr bool supported = true;
+    using compute = std::conditional_t<std::is_same_v<T, float>, double, T>;
+
+    template <class Scheme, int D, class Access>
+    static local_moments<compute, D> local(const Access& points) {
+        local_moments<compute, D> r;
+        const std::size_t n = points.size();
+        if (n == 0) {
+            r.state = status::no_points;
+            return r;
+        }
+        // One pass checks the input and finds the mean of the control points, the reference:
+        // coordinates relative to it are small, so translation costs no precision.
+        const compute x0 = points.x(0);
+        const compute y0 = points.y(0);
+        compute sx = 0;
+        compute sy = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const compute x = points.x(i);
+            const compute y = points.y(i);
+            if (!std::isfinite(x) || !std::isfinite(y)) {
+                r.state = status::non_finite_input;
+                return r;
+            }
+            sx += x - x0;
+            sy += y - y0;
+        }
+        r.ref_x = x0 + sx / static_cast<compute>(n);
+        r.ref_y = y0 + sy / static_cast<compute>(n);
+        if (!std::isfinite(r.ref_x) || !std::isfinite(r.ref_y)) {  // only for coordinates near overflow
+            r.ref_x = x0;
+            r.ref_y = y0;
+        }
+        const compute rx = r.ref_x;
+        const compute ry = r.ref_y;
+        const auto shifted = [&](std::size_t i) {
+            return std::array<compute, 2>{compute(points.x(i)) - rx, compute(points.y(i)) - ry};
+        };
+        contract<double_table<Scheme>, D>(shifted, n, r.m);
+        for (const compute& v : r.m) {
+            if (!std::isfinite(v)) r.state = status::non_finite_input;
+        }
+        return r;
+    }
+
+    static bool finite(const compute& v) { return std::isfinite(v); }
+
+    /// Eigenvalues (larger first) of [[a, b], [b, c]] and the angle in (-pi/2, pi/2] of the
+    /// eigenvector of the larger one.
+    static void principal_axes(compute a, compute b, compute c, compute& larger, compute& smaller,
+                               compute& angle) {
+        const compute mean = (a + c) / 2;
+        const compute radius = std::hypot((a - c) / 2, b);
+        larger = mean + radius;
+        smaller = mean - radius;
+        if (b == 0) {
+            angle = a >= c ? compute(0) : std::acos(compute(0));  // 0 or pi/2
+        } else {
+            angle = std::atan2(b, (a - c) / 2) / 2;
+        }
+    }
+
+    /// Converts a finite result to T; false when it does not fit.
+    static bool narrow(const compute& v, T& out) {
+        if constexpr (!std::is_same_v<T, compute>) {
+            if (!(std::fabs(v) <= static_cast<compute>(std::numeric_limits<T>::max()))) return false;
+        }
+        out = static_cast<T>(v);
+        return true;
+    }
+};
+
+template <class T>
+constexpr void check_coordinate() {
+    static_assert(evaluator<T>::supported,
+                  "submoments: coordinates must be float, double or long double, or mpq_class "
+                  "(include <submoments/rational.hpp>)");
+}
+
+template <class Scheme, int D>
+constexpr void check_degree() {
+    static_assert(D >= 0, "submoments: the moment degree D must be at least 0");
+    static_assert(D <= Scheme::max_degree,
+                  "submoments: D exceeds the largest moment degree in this scheme's tables "
+                  "(Scheme::max_degree)");
+}
+
+/// The local moments of a point range, after the compile-time checks.
+template <class Scheme, int D, class Points>
+auto evaluate_local(const Points& points) {
+    check_point_range<Points>();
+    using access = point_access<Points>;
+    using T = typename access::value_type;
+    check_coordinate<T>();
+    check_degree<Scheme, D>();
+    return evaluator<T>::template local<Scheme, D>(access(points));
+}
+
+}  // namespace submoments::detail

@@ -1,0 +1,12 @@
+#pragma once
+// The order of the moments in the tables and in moment_set: by degree d = p + q, then by q.
+
+namespace submoments::detail {
+
+/// Number of moments M_{p,q} with p + q <= D.
+constexpr int moment_count(int D) { return (D + 1) * (D + 2) / 2; }
+
+/// Position of M_{p,q} in that order: mu(p, q) = (p+q)(p+q+1)/2 + q.
+constexpr int moment_index(int p, int q) { return (p + q) * (p + q + 1) / 2 + q; }
+
+}  // namespace submoments::detail

@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// Mass properties of the region enclosed by a subdivision curve, in the conventions of
+/// Box2D's b2MassData, plus the central second moments and the principal axes.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "moments.hpp"
+
+namespace submoments {
+
+/// What a rigid-body simulation needs, for a constant density.
+template <class T>
+struct mass_data {
+    T mass{};                   ///< density * area
+    std::array<T, 2> center{};  ///< the centroid
+    T rotational_inertia{};     ///< polar moment about the center: density * (mu20 + mu02)
+    T mu20{};                   ///< ∫ (x - cx)^2 over the region (unit density)
+    T mu11{};                   ///< ∫ (x - cx)(y - cy)
+    T mu02{};                   ///< ∫ (y - cy)^2
+    /// Eigenvalues of [[mu20, mu11], [mu11, mu02]], the larger first (unit density).
+    std::array<T, 2> principal_moments{};
+    /// Angle in radians, in (-pi/2, pi/2], from the x axis to the eigenvector of the larger
+    /// principal moment (the direction in which the region is most spread out).
+    T principal_angle{};
+};
+
+namespace detail {
+
+template <class T, class C>
+result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& density) {
+    using R = result<mass_data<T>>;
+    if (local.state != status::ok) return R(local.state);
+    C a = local(0, 0);
+    if (a == 0) return R(status::zero_area);
+    // Central moments straight from the local frame (no shift to the origin and back).
+    const C cx = local(1, 0) / a;
+    const C cy = local(0, 1) / a;
+    C mu20 = local(2, 0) - cx * local(1, 0);
+    C mu11 = local(1, 1) - cx * local(0, 1);
+    C mu02 = local(0, 2) - cy * local(0, 1);
+    if (a < 0) {  // clockwise: report the positive mass of the enclosed region
+        a = -a;
+        mu20 = -mu20;
+        mu11 = -mu11;
+        mu02 = -mu02;
+    }
+    C larger;
+    C smaller;
+    C angle;
+    evaluator<T>::principal_axes(mu20, mu11, mu02, larger, smaller, angle);
+    const C values[] = {density * a, local.ref_x + cx, local.ref_y + cy, density * (mu20 + mu02),
+                        mu20, mu11, mu02, larger, smaller, angle};
+    T out[10];
+    for (int i = 0; i < 10; ++i) {
+        const bool center = i == 1 || i == 2;  // overflows only when the area is nearly zero
+        if (!evaluator<T>::finite(values[i]) || !evaluator<T>::narrow(values[i], out[i])) {
+            return R(center ? status::zero_area : status::non_finite_input);
+        }
+    }
+    mass_data<T> m;
+    m.mass = out[0];
+    m.center = {out[1], out[2]};
+    m.rotational_inertia = out[3];
+    m.mu20 = out[4];
+    m.mu11 = out[5];
+    m.mu02 = out[6];
+    m.principal_moments = {out[7], out[8]};
+    m.principal_angle = out[9];
+    return R(m);
+}
+
+}  // namespace detail
+
+/// Mass, center, rotational inertia about the center, central second moments and principal
+/// axes of the region enclosed by the limit curve of `Scheme` on `points` (as for moments()),
+/// filled with the given density.
+///
+/// Orientation does not matter: a clockwise curve is treated as its counter-clockwise
+/// reversal, so a simple curve always gives positive mass and inertia. A self-intersecting
+/// curve gives the winding-number-weighted moments, with the sign flipped when the total
+/// signed area is negative; for a figure eight that is the difference of the lobes, which
+/// need not be a physical body (the inertia can even be negative).
+///
+/// Status: no_points when empty; non_finite_input when a coordinate is NaN or infinite or a
+/// result overflows T; zero_area when the signed area is exactly 0 (or so small that the
+/// center overflows). Floating point: central moments are formed about a reference point near
+/// the curve, so far-translated curves keep their precision.
+template <class Scheme, class Points>
+auto mass_properties(const Points& points, const detail::coordinate_t<Points>& density = 1) {
+    const auto local = detail::evaluate_local<Scheme, 2>(points);
+    using T = typename detail::point_access<Points>::value_type;
+    using C = typename detail::evaluator<T>::compute;
+    return detail::mass_data_from<T>(local, C(density));
+}
+
+/// The same for n points stored interleaved as x0, y0, x1, y1, ...
+template <class Scheme, class T>
+result<mass_data<T>> mass_properties(const T* xy, std::size_t n, const T& density = 1) {
+    return mass_properties<Scheme>(detail::interleaved_points<T>(xy, n), density);
+}
+
+}  // namespace submoments

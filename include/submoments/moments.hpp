@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// The raw moments M_{p,q} = ∫ x^p y^q dx dy of the region enclosed by a subdivision curve.
+
+#include <cassert>
+#include <cstddef>
+
+#include "detail/evaluate.hpp"
+#include "detail/moment_index.hpp"
+#include "detail/points.hpp"
+#include "detail/shift.hpp"
+#include "schemes.hpp"
+#include "status.hpp"
+
+namespace submoments {
+
+template <class T, int D>
+class moment_set;
+
+namespace detail {
+template <class T, int D, class C>
+moment_set<T, D> make_moment_set(const local_moments<C, D>& local);
+}  // namespace detail
+
+/// All raw moments M_{p,q} with p + q <= D of one curve, and the status of their evaluation.
+/// The moments are signed and weighted by the winding number: a counter-clockwise simple curve
+/// gives positive area, a clockwise one the negated moments, a figure eight the difference of
+/// its lobes. When the status is not ok, every moment reads 0.
+template <class T, int D>
+class moment_set {
+public:
+    static constexpr int degree = D;
+
+    /// M_{p,q}; requires 0 <= p, 0 <= q, p + q <= D (checked by assert; otherwise 0).
+    T operator()(int p, int q) const {
+        assert(p >= 0 && q >= 0 && p + q <= D);
+        if (p < 0 || q < 0 || p + q > D) return T(0);
+        return values_[detail::moment_index(p, q)];
+    }
+
+    /// M_{P,Q}, with the bounds checked at compile time.
+    template <int P, int Q>
+    const T& get() const {
+        static_assert(P >= 0 && Q >= 0 && P + Q <= D, "submoments: moment_set::get<P, Q> needs P + Q <= D");
+        return values_[detail::moment_index(P, Q)];
+    }
+
+    /// ok, no_points (no control points) or non_finite_input (a NaN or infinite coordinate, or a
+    /// moment that overflows T).
+    submoments::status status() const { return status_; }
+    /// True when the status is ok.
+    explicit operator bool() const { return status_ == status::ok; }
+
+private:
+    template <class U, int E, class C>
+    friend moment_set<U, E> detail::make_moment_set(const detail::local_moments<C, E>& local);
+
+    T values_[detail::moment_count(D)] = {};
+    submoments::status status_ = status::ok;
+};
+
+namespace detail {
+
+// Shifts the local moments back to the origin and rounds them to T.
+template <class T, int D, class C>
+moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
+    moment_set<T, D> r;
+    r.status_ = local.state;
+    if (local.state != status::ok) return r;
+    C raw[moment_count(D)];
+    shift_moments<D>(local.m, local.ref_x, local.ref_y, raw);
+    for (int mu = 0; mu < moment_count(D); ++mu) {
+        if (!evaluator<T>::finite(raw[mu]) || !evaluator<T>::narrow(raw[mu], r.values_[mu])) {
+            moment_set<T, D> overflow;
+            overflow.status_ = status::non_finite_input;
+            return overflow;
+        }
+    }
+    return r;
+}
+
+}  // namespace detail
+
+/// The raw moments M_{p,q}, p + q <= D, of the region enclosed by the limit curve of `Scheme`
+/// applied to the closed control polygon `points`.
+///
+/// @tparam Scheme one of the scheme tags (schemes.hpp).
+/// @tparam D      the largest degree p + q, at most Scheme::max_degree (a static_assert says so).
+/// @param[in] points the control points in order along the curve: a contiguous range
+///   (std::vector, std::array, a span) of std::array<T, 2>, of a struct with data members x and
+///   y (b2Vec2, glm::dvec2) or with accessors x() and y() (Eigen::Vector2d); or, with eigen.hpp,
+///   a 2xN Eigen matrix or map. The curve is closed and indices wrap, so any number n >= 1 of
+///   points is valid, repeated points too. T is float, double, long double or (with
+///   rational.hpp) mpq_class; the moments have type T.
+/// @return the moments and a status: no_points when the range is empty, non_finite_input when
+///   a coordinate is NaN or infinite or a moment overflows T; otherwise ok. No heap allocation
+///   for floating-point T.
+///
+/// Floating point: the moments are computed about the mean of the control points and shifted
+/// back with the binomial formula, so that a curve far from the origin keeps its precision.
+template <class Scheme, int D, class Points>
+auto moments(const Points& points) {
+    const auto local = detail::evaluate_local<Scheme, D>(points);
+    using T = typename detail::point_access<Points>::value_type;
+    return detail::make_moment_set<T, D>(local);
+}
+
+/// The same for n points stored interleaved as x0, y0, x1, y1, ... (2n values).
+template <class Scheme, int D, class T>
+moment_set<T, D> moments(const T* xy, std::size_t n) {
+    return moments<Scheme, D>(detail::interleaved_points<T>(xy, n));
+}
+
+}  // namespace submoments

@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// Exact moments for mpq_class coordinates (GMP's C++ interface, link gmpxx and gmp, or the
+/// CMake target submoments::rational). Include it besides, or instead of, submoments.hpp;
+/// then moments, area, centroid, mass_properties and subdivide accept points with mpq_class
+/// coordinates and return exact values.
+///
+/// The one exception to exactness: mass_data::principal_moments and principal_angle need
+/// square roots and arc tangents; they are computed in double from the exact central
+/// moments and stored as the mpq_class of that double.
+
+#include <gmpxx.h>
+
+#include <cmath>
+#include <cstddef>
+
+#include "detail/evaluate.hpp"
+#include "detail/exact_contract.hpp"
+#include "submoments.hpp"
+#include "tables/chaikin_exact.hpp"
+#include "tables/cubic_bspline_exact.hpp"
+#include "tables/dual_c2_four_point_exact.hpp"
+#include "tables/dual_three_point_exact.hpp"
+#include "tables/four_point_exact.hpp"
+#include "tables/linear_exact.hpp"
+#include "tables/six_point_exact.hpp"
+
+namespace submoments::detail {
+
+#define SUBMOMENTS_DETAIL_EXACT_TABLE(tag)                                             \
+    template <>                                                                        \
+    struct exact_table<tag> {                                                          \
+        static constexpr int support = tables::tag##_exact::support;                   \
+        static constexpr int max_degree = tables::tag##_exact::max_degree;             \
+        static constexpr const auto& limbs = tables::tag##_exact::limbs;               \
+        static constexpr const auto& number_begin = tables::tag##_exact::number_begin; \
+        static constexpr const auto& number_negative = tables::tag##_exact::number_negative; \
+        static constexpr const auto& term_begin = tables::tag##_exact::term_begin;     \
+        static constexpr const auto& term_offsets = tables::tag##_exact::term_offsets; \
+        static constexpr const auto& term_numerator = tables::tag##_exact::term_numerator; \
+        static constexpr const auto& degree_denominator = tables::tag##_exact::degree_denominator; \
+    };
+
+SUBMOMENTS_DETAIL_EXACT_TABLE(linear)
+SUBMOMENTS_DETAIL_EXACT_TABLE(chaikin)
+SUBMOMENTS_DETAIL_EXACT_TABLE(cubic_bspline)
+SUBMOMENTS_DETAIL_EXACT_TABLE(dual_three_point)
+SUBMOMENTS_DETAIL_EXACT_TABLE(four_point)
+SUBMOMENTS_DETAIL_EXACT_TABLE(dual_c2_four_point)
+SUBMOMENTS_DETAIL_EXACT_TABLE(six_point)
+
+#undef SUBMOMENTS_DETAIL_EXACT_TABLE
+
+/// Exact rational arithmetic: no reference point is needed, nothing can overflow.
+template <>
+struct evaluator<mpq_class, void> {
+    static constexpr bool supported = true;
+    using compute = mpq_class;
+
+    template <class Scheme, int D, class Access>
+    static local_moments<mpq_class, D> local(const Access& points) {
+        local_moments<mpq_class, D> r;
+        if (points.size() == 0) {
+            r.state = status::no_points;
+            return r;
+        }
+        contract_exact<exact_table<Scheme>, D>(points, points.size(), r.m);
+        return r;
+    }
+
+    static bool finite(const mpq_class&) { return true; }
+    static bool narrow(const mpq_class& v, mpq_class& out) {
+        out = v;
+        return true;
+    }
+
+    // Through double: see the file comment.
+    static void principal_axes(const mpq_class& a, const mpq_class& b, const mpq_class& c, mpq_class& larger,
+                               mpq_class& smaller, mpq_class& angle) {
+        double l = 0;
+        double s = 0;
+        double t = 0;
+        evaluator<double>::principal_axes(a.get_d(), b.get_d(), c.get_d(), l, s, t);
+        larger = l;
+        smaller = s;
+        angle = t;
+    }
+};
+
+}  // namespace submoments::detail

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// One step of a subdivision scheme: the control polygon of the same limit curve, twice as fine.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "detail/evaluate.hpp"
+#include "detail/points.hpp"
+#include "schemes.hpp"
+
+namespace submoments {
+
+/// One subdivision step of `Scheme` on the closed control polygon `points` (as for moments()):
+/// 2n points whose limit curve is the same as that of `points`, so every moment is unchanged
+/// (exactly, for mpq_class). An empty input gives an empty result; non-finite coordinates
+/// propagate, there is no status here. Allocates the returned vector.
+///
+/// Convention, with the mask a_0 .. a_m, h = ceil(m / 2) and indices taken mod n:
+///   Q[i] = sum over j = 0 .. m with h + i - j even of a_j * P[(h + i - j) / 2].
+/// For the interpolatory schemes (linear, four_point, six_point) this keeps Q[2k] = P[k] and puts
+/// the new point of edge (P[k], P[k+1]) at Q[2k+1]; for Chaikin, dual_three_point and
+/// dual_c2_four_point Q[2k] and Q[2k+1] are the two new points between P[k] and P[k+1] (nearer
+/// to P[k] first); for the cubic B-spline Q[2k] is the new vertex point of P[k] and Q[2k+1] the
+/// midpoint of edge (P[k], P[k+1]).
+template <class Scheme, class Points>
+auto subdivide(const Points& points) {
+    detail::check_point_range<Points>();
+    using access = detail::point_access<Points>;
+    using T = typename access::value_type;
+    detail::check_coordinate<T>();
+    using table = detail::double_table<Scheme>;
+    constexpr int m = table::support;
+    constexpr int h = (m + 1) / 2;
+
+    const access p(points);
+    const std::size_t n = p.size();
+    std::vector<std::array<T, 2>> q(2 * n);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+        T x(0);
+        T y(0);
+        // h + i - j = 2 * (base + r) with base = i / 2 and r = (h + i % 2 - j) / 2.
+        const std::size_t base = i / 2;
+        for (int j = (h + static_cast<int>(i % 2)) % 2; j <= m; j += 2) {
+            if (table::mask_numerators[j] == 0) continue;
+            const int r = (h + static_cast<int>(i % 2) - j) / 2;  // in [-m/2, m/2]
+            // (base + r) mod n without negative intermediates.
+            const std::size_t shift = static_cast<std::size_t>(r + m) % n;
+            const std::size_t k = (base % n + shift + n - static_cast<std::size_t>(m) % n) % n;
+            // Weight 1 stays exactly 1, so interpolatory schemes keep their old points exactly.
+            const T weight = static_cast<T>(table::mask_numerators[j]) / static_cast<T>(table::mask_denominator);
+            x += weight * p.x(k);
+            y += weight * p.y(k);
+        }
+        q[i] = {x, y};
+    }
+    return q;
+}
+
+/// The same for n points stored interleaved as x0, y0, x1, y1, ...
+template <class Scheme, class T>
+std::vector<std::array<T, 2>> subdivide(const T* xy, std::size_t n) {
+    return subdivide<Scheme>(detail::interleaved_points<T>(xy, n));
+}
+
+}  // namespace submoments

@@ -1,0 +1,20 @@
+#pragma once
+/// @file
+/// submoments: exact area, centroid and second moments of the region enclosed by a closed
+/// subdivision curve, computed from its control points. Float and double need only the
+/// standard library; include <submoments/rational.hpp> for mpq_class and
+/// <submoments/eigen.hpp> for Eigen matrices.
+///
+///     std::vector<std::array<double, 2>> points = ...;   // closed, counter-clockwise
+///     auto m = submoments::mass_properties<submoments::cubic_bspline>(points);
+///     if (m) use(m->mass, m->center, m->rotational_inertia);
+///     else   report(submoments::describe(m.status()));
+
+#include "area.hpp"
+#include "centroid.hpp"
+#include "mass_properties.hpp"
+#include "moments.hpp"
+#include "schemes.hpp"
+#include "status.hpp"
+#include "subdivide.hpp"
+#include "version.hpp"

@@ -1,0 +1,115 @@
+#include <submoments/mass_properties.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "curves.hpp"
+#include "support/fp_traps.hpp"
+
+namespace sm = submoments;
+
+namespace {
+
+std::vector<test::point> rectangle(double w, double h, double angle, double cx, double cy) {
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    std::vector<test::point> p;
+    for (const auto& v : std::vector<test::point>{{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}})
+        p.push_back({cx + c * v[0] - s * v[1], cy + s * v[0] + c * v[1]});
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("mass_properties: a rectangle, in b2MassData conventions") {
+    const double w = 4;
+    const double h = 2;
+    const double density = 0.75;
+    const auto m = sm::mass_properties<sm::linear>(rectangle(w, h, 0, 10, -20), density);
+    REQUIRE(m);
+    CHECK(m->mass == Approx(density * w * h));
+    CHECK(m->center[0] == Approx(10));
+    CHECK(m->center[1] == Approx(-20));
+    CHECK(m->mu20 == Approx(w * w * w * h / 12));
+    CHECK(m->mu02 == Approx(w * h * h * h / 12));
+    CHECK(m->mu11 == Approx(0).margin(1e-13));
+    CHECK(m->rotational_inertia == Approx(density * w * h * (w * w + h * h) / 12));
+    CHECK(m->principal_moments[0] == Approx(w * w * w * h / 12));
+    CHECK(m->principal_moments[1] == Approx(w * h * h * h / 12));
+    CHECK(m->principal_angle == Approx(0).margin(1e-12));
+}
+
+TEST_CASE("mass_properties: principal axes of a rotated rectangle") {
+    for (double angle : {0.3, 1.2, -0.7, 1.5}) {
+        const auto m = sm::mass_properties<sm::linear>(rectangle(3, 1, angle, 1, 2));
+        REQUIRE(m);
+        CHECK(m->principal_moments[0] == Approx(27.0 / 12));
+        CHECK(m->principal_moments[1] == Approx(3.0 / 12));
+        CHECK(m->principal_angle == Approx(angle).epsilon(1e-12));
+        // Invariants of the tensor.
+        CHECK(m->mu20 + m->mu02 == Approx(m->principal_moments[0] + m->principal_moments[1]));
+    }
+    // A tall rectangle: the major axis is vertical, angle pi/2.
+    const auto tall = sm::mass_properties<sm::linear>(rectangle(1, 3, 0, 0, 0));
+    REQUIRE(tall);
+    CHECK(tall->principal_angle == Approx(std::acos(0.0)));
+}
+
+TEST_CASE("mass_properties: the same for either orientation, positive for simple curves") {
+    std::mt19937_64 rng(41);
+    const auto p = test::translated(test::random_star(rng, 15), -4, 9);
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        const auto a = sm::mass_properties<scheme>(p, 2.0);
+        const auto b = sm::mass_properties<scheme>(test::reversed(p), 2.0);
+        REQUIRE(a);
+        REQUIRE(b);
+        CHECK(a->mass > 0);
+        CHECK(a->rotational_inertia > 0);
+        CHECK(a->principal_moments[1] > 0);
+        CHECK(b->mass == Approx(a->mass).epsilon(1e-14));
+        CHECK(b->center[0] == Approx(a->center[0]).epsilon(1e-14));
+        CHECK(b->mu20 == Approx(a->mu20).epsilon(1e-13));
+        CHECK(b->mu11 == Approx(a->mu11).margin(1e-13 * a->mu20));
+        CHECK(b->rotational_inertia == Approx(a->rotational_inertia).epsilon(1e-13));
+        CHECK(a->rotational_inertia == Approx(2.0 * (a->mu20 + a->mu02)).epsilon(1e-15));
+    });
+}
+
+TEST_CASE("mass_properties: agrees with the polygon formulas for the linear scheme") {
+    std::mt19937_64 rng(42);
+    const auto p = test::translated(test::random_star(rng, 30), 0.5, 0.25);
+    const auto pm = test::polygon_moments(p);
+    const double cx = pm[1] / pm[0];
+    const double cy = pm[2] / pm[0];
+    const auto m = sm::mass_properties<sm::linear>(p);
+    REQUIRE(m);
+    CHECK(m->mass == Approx(pm[0]));
+    CHECK(m->mu20 == Approx(pm[3] - cx * pm[1]).epsilon(1e-12));
+    CHECK(m->mu11 == Approx(pm[4] - cx * pm[2]).margin(1e-12));
+    CHECK(m->mu02 == Approx(pm[5] - cy * pm[2]).epsilon(1e-12));
+}
+
+TEST_CASE("mass_properties: a figure eight uses the difference of its lobes") {
+    // Counter-clockwise lobe of area 2, clockwise lobe of area 3: mass 1, flipped positive.
+    const std::vector<test::point> eight = {{0, 0}, {2, -1}, {2, 1}, {0, 0}, {-3, -1}, {-3, 1}};
+    const auto m = sm::mass_properties<sm::linear>(eight);
+    REQUIRE(m);
+    CHECK(m->mass == Approx(1));
+}
+
+TEST_CASE("mass_properties: status of empty, non-finite and zero-area input") {
+    CHECK(sm::mass_properties<sm::chaikin>(std::vector<test::point>{}).status() == sm::status::no_points);
+    const std::vector<test::point> line = {{0, 1}, {1, 1}, {3, 1}};
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        CHECK(sm::mass_properties<scheme>(line).status() == sm::status::zero_area);
+    });
+    const submoments_test::fp_traps_off traps_off;
+    const float xy[] = {0, 0, 1, 0, 1, HUGE_VALF};
+    CHECK(sm::mass_properties<sm::four_point>(xy, 3).status() == sm::status::non_finite_input);
+}

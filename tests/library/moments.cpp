@@ -1,0 +1,326 @@
+#include <submoments/moments.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "curves.hpp"
+#include "support/fp_traps.hpp"
+
+#if SUBMOMENTS_TEST_RATIONAL
+#include <submoments/rational.hpp>
+#endif
+
+namespace sm = submoments;
+
+// Every allocation of the test program is counted, to show the evaluators make none. All the
+// plain forms are replaced together, so that every new is paired with its own delete.
+namespace {
+std::size_t allocations = 0;
+void* counted_allocation(std::size_t size) {
+    ++allocations;
+    return std::malloc(size == 0 ? 1 : size);
+}
+}  // namespace
+void* operator new(std::size_t size) {
+    if (void* p = counted_allocation(size)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+    if (void* p = counted_allocation(size)) return p;
+    throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_allocation(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_allocation(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace {
+
+struct vec2 {  // like b2Vec2
+    float x;
+    float y;
+};
+struct dvec2 {  // like a vector class with accessors
+    double x_, y_;
+    double x() const { return x_; }
+    double y() const { return y_; }
+};
+template <class P>
+struct span_like {  // a minimal view: data() and size()
+    const P* p;
+    std::size_t n;
+    const P* data() const { return p; }
+    std::size_t size() const { return n; }
+};
+
+template <class Scheme, int D, class T>
+void check_same(const sm::moment_set<T, D>& a, const sm::moment_set<T, D>& b) {
+    REQUIRE(a.status() == b.status());
+    for (int d = 0; d <= D; ++d)
+        for (int q = 0; q <= d; ++q) CHECK(a(d - q, q) == b(d - q, q));
+}
+
+}  // namespace
+
+TEST_CASE("moments: the linear scheme gives the polygon's moments (triangle fans)") {
+    std::mt19937_64 rng(11);
+    for (std::size_t n : {3u, 4u, 7u, 50u}) {
+        const auto p = test::random_star(rng, n);
+        const auto expected = test::polygon_moments(p);
+        const auto m = sm::moments<sm::linear, 2>(p);
+        REQUIRE(m);
+        const double size = std::fabs(expected[0]);
+        CHECK(m(0, 0) == Approx(expected[0]).epsilon(1e-14));
+        CHECK(m(1, 0) == Approx(expected[1]).margin(1e-14 * size));
+        CHECK(m(0, 1) == Approx(expected[2]).margin(1e-14 * size));
+        CHECK(m(2, 0) == Approx(expected[3]).margin(1e-14 * size));
+        CHECK(m(1, 1) == Approx(expected[4]).margin(1e-14 * size));
+        CHECK(m(0, 2) == Approx(expected[5]).margin(1e-14 * size));
+    }
+}
+
+TEST_CASE("moments: every point form gives the same moments") {
+    std::mt19937_64 rng(12);
+    const auto p = test::random_star(rng, 9);
+    const auto expected = sm::moments<sm::four_point, 3>(p);
+    REQUIRE(expected);
+
+    std::vector<dvec2> accessors;
+    std::vector<double> xy;
+    for (const auto& v : p) {
+        accessors.push_back({v[0], v[1]});
+        xy.push_back(v[0]);
+        xy.push_back(v[1]);
+    }
+    std::array<test::point, 9> fixed{};
+    for (std::size_t i = 0; i < 9; ++i) fixed[i] = p[i];
+
+    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(accessors), expected);
+    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(xy.data(), p.size()), expected);
+    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(fixed), expected);
+    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(span_like<test::point>{p.data(), p.size()}), expected);
+
+    // Float coordinates: computed from the same values, rounded once at the end.
+    std::vector<vec2> f;
+    std::vector<test::point> fd;
+    for (const auto& v : p) {
+        f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+        fd.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+    }
+    const sm::moment_set<float, 3> mf = sm::moments<sm::four_point, 3>(f);
+    const auto md = sm::moments<sm::four_point, 3>(fd);
+    REQUIRE(mf);
+    for (int d = 0; d <= 3; ++d)
+        for (int q = 0; q <= d; ++q) CHECK(mf(d - q, q) == static_cast<float>(md(d - q, q)));
+    CHECK(mf.get<1, 2>() == mf(1, 2));
+
+    // long double: computed in long double from the same double tables.
+    std::vector<std::array<long double, 2>> pl;
+    for (const auto& v : p) pl.push_back({v[0], v[1]});
+    const auto ml = sm::moments<sm::four_point, 3>(pl);
+    REQUIRE(ml);
+    CHECK(static_cast<double>(ml(2, 1)) == Approx(expected(2, 1)).epsilon(1e-14));
+}
+
+TEST_CASE("moments: lower degrees are the leading moments of the higher ones") {
+    std::mt19937_64 rng(13);
+    const auto p = test::translated(test::random_star(rng, 12), 3, -2);
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        const auto high = sm::moments<scheme, scheme::max_degree>(p);
+        const auto low = sm::moments<scheme, 1>(p);
+        REQUIRE(high);
+        REQUIRE(low);
+        CHECK(low(0, 0) == high(0, 0));
+        CHECK(low(1, 0) == Approx(high(1, 0)).epsilon(1e-15));
+        CHECK(low(0, 1) == Approx(high(0, 1)).epsilon(1e-15));
+    });
+}
+
+TEST_CASE("moments: status of empty, non-finite and overflowing input") {
+    const std::vector<test::point> none;
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        const auto m = sm::moments<scheme, 2>(none);
+        CHECK(m.status() == sm::status::no_points);
+        CHECK_FALSE(m);
+        CHECK(m(0, 0) == 0);
+    });
+    CHECK(sm::moments<sm::chaikin, 1>(static_cast<const double*>(nullptr), 0).status() == sm::status::no_points);
+
+    const submoments_test::fp_traps_off traps_off;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (double bad : {inf, -inf, nan}) {
+        std::vector<test::point> p = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        p[2][1] = bad;
+        sm::for_each_scheme([&](auto tag) {
+            using scheme = decltype(tag);
+            CHECK(sm::moments<scheme, 2>(p).status() == sm::status::non_finite_input);
+        });
+        std::vector<vec2> f = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        f[0].x = static_cast<float>(bad);
+        CHECK(sm::moments<sm::cubic_bspline, 2>(f).status() == sm::status::non_finite_input);
+    }
+    // Finite coordinates whose moments do not fit: in double, and in float only at the end.
+    const std::vector<test::point> huge = {{0, 0}, {1e200, 0}, {1e200, 1e200}, {0, 1e200}};
+    CHECK(sm::moments<sm::linear, 2>(huge).status() == sm::status::non_finite_input);
+    const std::vector<vec2> big = {{0, 0}, {1e20f, 0}, {1e20f, 1e20f}, {0, 1e20f}};
+    CHECK(sm::moments<sm::linear, 0>(big).status() == sm::status::non_finite_input);
+    CHECK(sm::moments<sm::linear, 0>(std::vector<vec2>{{0, 0}, {1e15f, 0}, {0, 1e15f}}).status() ==
+          sm::status::ok);
+}
+
+TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
+    std::mt19937_64 rng(14);
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        // One point: the curve is that point.
+        const std::vector<test::point> one = {{3.5, -1.25}};
+        const auto m1 = sm::moments<scheme, 2>(one);
+        REQUIRE(m1);
+        for (int d = 0; d <= 2; ++d)
+            for (int q = 0; q <= d; ++q) CHECK(m1(d - q, q) == 0);
+        // Two points: there and back, no area.
+        const std::vector<test::point> two = {{1, 2}, {3, 5}};
+        const auto m2 = sm::moments<scheme, 2>(two);
+        REQUIRE(m2);
+        CHECK(std::fabs(m2(0, 0)) <= 1e-15);
+        // n < m: the doubled sequence is the same curve run twice.
+        for (std::size_t n : {3u, 4u}) {
+            const auto p = test::random_star(rng, n);
+            auto twice = p;
+            twice.insert(twice.end(), p.begin(), p.end());
+            const auto a = sm::moments<scheme, 2>(p);
+            const auto b = sm::moments<scheme, 2>(twice);
+            REQUIRE(a);
+            REQUIRE(b);
+            CHECK(b(0, 0) == Approx(2 * a(0, 0)).epsilon(1e-13));
+            CHECK(b(2, 0) == Approx(2 * a(2, 0)).epsilon(1e-13));
+            CHECK(b(1, 1) == Approx(2 * a(1, 1)).margin(1e-13));
+        }
+    });
+}
+
+TEST_CASE("moments: repeated points are allowed") {
+    // The linear scheme on a polygon with doubled vertices is still that polygon.
+    const std::vector<test::point> square = {{0, 0}, {0, 0}, {1, 0}, {1, 1}, {1, 1}, {1, 1}, {0, 1}};
+    const auto m = sm::moments<sm::linear, 2>(square);
+    REQUIRE(m);
+    CHECK(m(0, 0) == Approx(1));
+    CHECK(m(1, 0) == Approx(0.5));
+    CHECK(m(2, 0) == Approx(1.0 / 3));
+    CHECK(m(1, 1) == Approx(0.25));
+}
+
+TEST_CASE("moments: no heap allocation for float and double") {
+    std::mt19937_64 rng(15);
+    const auto p = test::random_star(rng, 40);
+    std::vector<vec2> f;
+    for (const auto& v : p) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+    double sink = 0;
+    const std::size_t before = allocations;
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        sink += sm::moments<scheme, scheme::max_degree>(p)(0, 0);
+        sink += sm::moments<scheme, 2>(f)(0, 0);
+    });
+    const std::size_t after = allocations;
+    CHECK(after == before);
+    CHECK(sink > 0);
+}
+
+#if SUBMOMENTS_TEST_RATIONAL
+
+namespace {
+
+// Worst errors of one scheme and precision over all trials.
+struct worst {
+    double area = 0;      // relative
+    double centroid = 0;  // |error| / diameter, the rounding of the centroid's own coordinates taken off
+    double central = 0;   // max |error of mu20, mu11, mu02| / max(|mu20|, |mu02|)
+};
+
+template <class Scheme, class T>
+void measure(const std::vector<test::point>& curve, double dx, double dy, worst& w) {
+    std::vector<std::array<T, 2>> p(curve.size());
+    std::vector<test::qpoint> q(curve.size());
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+        p[i] = {static_cast<T>(curve[i][0] + dx), static_cast<T>(curve[i][1] + dy)};
+        q[i] = {mpq_class(static_cast<double>(p[i][0])), mpq_class(static_cast<double>(p[i][1]))};
+    }
+    const auto e = sm::moments<Scheme, 2>(q);
+    const auto m = sm::mass_properties<Scheme>(p);
+    REQUIRE(m);
+    const mpq_class a = e(0, 0);
+    const mpq_class cx = e(1, 0) / a;
+    const mpq_class cy = e(0, 1) / a;
+    const mpq_class mu[3] = {e(2, 0) - cx * e(1, 0), e(1, 1) - cx * e(0, 1), e(0, 2) - cy * e(0, 1)};
+    const double diameter = test::diameter(curve);
+
+    const auto error = [](T got, const mpq_class& exact) {
+        return std::fabs(mpq_class(mpq_class(static_cast<double>(got)) - exact).get_d());
+    };
+    w.area = std::max(w.area, error(m->mass, a) / std::fabs(a.get_d()));
+    // The centroid may be off by the rounding of its own coordinates, plus the bound.
+    const double ulp_x = std::fabs(cx.get_d()) * std::numeric_limits<T>::epsilon();
+    const double ulp_y = std::fabs(cy.get_d()) * std::numeric_limits<T>::epsilon();
+    const double ex = std::max(0.0, error(m->center[0], cx) - ulp_x);
+    const double ey = std::max(0.0, error(m->center[1], cy) - ulp_y);
+    w.centroid = std::max(w.centroid, std::max(ex, ey) / diameter);
+    const T got[3] = {m->mu20, m->mu11, m->mu02};
+    const double scale = std::max(std::fabs(mu[0].get_d()), std::fabs(mu[2].get_d()));
+    for (int i = 0; i < 3; ++i) w.central = std::max(w.central, error(got[i], mu[i]) / scale);
+}
+
+}  // namespace
+
+TEST_CASE("moments: double and float match the exact moments on random and far-translated curves") {
+    std::printf("Worst errors against the exact moments of the same inputs (random curves):\n"
+                "%-20s %-36s %-36s\n%-20s %-12s%-12s%-12s %-12s%-12s%-12s\n",
+                "", "double, offsets up to 1e8", "float, offsets up to 1e3 diameters", "scheme", "area",
+                "centroid", "central", "area", "centroid", "central");
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        std::mt19937_64 rng(16);
+        std::uniform_real_distribution<double> direction(0, 2 * std::acos(-1.0));
+        worst wd;
+        worst wf;
+        for (std::size_t n : {6u, 23u, 100u}) {
+            for (int trial = 0; trial < 2; ++trial) {
+                const auto curve = test::random_star(rng, n);
+                const double diameter = test::diameter(curve);
+                const double angle = direction(rng);
+                for (double offset : {0.0, 1e2, 1e4, 1e6, 1e8}) {
+                    measure<scheme, double>(curve, offset * std::cos(angle), offset * std::sin(angle), wd);
+                }
+                for (double offset : {0.0, 10.0, 1e2, 1e3}) {
+                    const double r = offset * diameter;
+                    measure<scheme, float>(curve, r * std::cos(angle), r * std::sin(angle), wf);
+                }
+            }
+        }
+        std::printf("%-20s %-12.2e%-12.2e%-12.2e %-12.2e%-12.2e%-12.2e\n", std::string(scheme::name).c_str(),
+                    wd.area, wd.centroid, wd.central, wf.area, wf.centroid, wf.central);
+        CHECK(wd.area <= 1e-12);
+        CHECK(wd.centroid <= 1e-12);
+        CHECK(wd.central <= 1e-12);
+        CHECK(wf.area <= 1e-4);
+        CHECK(wf.centroid <= 1e-4);
+        CHECK(wf.central <= 1e-4);
+    });
+}
+
+#endif

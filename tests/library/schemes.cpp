@@ -1,0 +1,52 @@
+#include <submoments/schemes.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sm = submoments;
+
+TEST_CASE("schemes: tags carry the contract's names, supports, degrees and tensions") {
+    CHECK(sm::linear::name == "linear");
+    CHECK(sm::chaikin::name == "chaikin");
+    CHECK(sm::cubic_bspline::name == "cubic-bspline");
+    CHECK(sm::dual_three_point::name == "dual-three-point");
+    CHECK(sm::four_point::name == "four-point");
+    CHECK(sm::dual_c2_four_point::name == "dual-c2-four-point");
+    CHECK(sm::six_point::name == "six-point");
+
+    CHECK(sm::linear::support == 2);
+    CHECK(sm::chaikin::support == 3);
+    CHECK(sm::cubic_bspline::support == 4);
+    CHECK(sm::dual_three_point::support == 5);
+    CHECK(sm::four_point::support == 6);
+    CHECK(sm::dual_c2_four_point::support == 7);
+    CHECK(sm::six_point::support == 10);
+
+    CHECK(sm::linear::tension.empty());
+    CHECK(sm::chaikin::tension.empty());
+    CHECK(sm::cubic_bspline::tension.empty());
+    CHECK(sm::dual_three_point::tension == "1/32");
+    CHECK(sm::four_point::tension == "1/16");
+    CHECK(sm::dual_c2_four_point::tension == "1/128");
+    CHECK(sm::six_point::tension == "1/96");
+
+    CHECK(sm::linear::max_degree >= 3);
+    CHECK(sm::six_point::max_degree >= 2);
+}
+
+TEST_CASE("schemes: for_each_scheme visits the seven in the contract's order") {
+    std::vector<std::string> names;
+    std::vector<int> supports;
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        names.emplace_back(scheme::name);
+        supports.push_back(scheme::support);
+        CHECK(scheme::max_degree >= 2);  // mass properties need degree 2 everywhere
+    });
+    CHECK(names == std::vector<std::string>{"linear", "chaikin", "cubic-bspline", "dual-three-point",
+                                            "four-point", "dual-c2-four-point", "six-point"});
+    CHECK(supports == std::vector<int>{2, 3, 4, 5, 6, 7, 10});
+}

@@ -1,0 +1,17 @@
+# A game-engine style user of the installed package: standard library only, no exceptions,
+# no RTTI, warnings as errors.
+cmake_minimum_required(VERSION 3.16)
+project(submoments_consumer LANGUAGES CXX)
+
+find_package(submoments 0.1 CONFIG REQUIRED)
+if(TARGET submoments::rational OR TARGET submoments::eigen)
+  message(FATAL_ERROR "optional components must only appear when asked for")
+endif()
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE submoments::submoments)
+target_compile_features(consumer PRIVATE cxx_std_17)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+
+enable_testing()
+add_test(NAME consumer COMMAND consumer)

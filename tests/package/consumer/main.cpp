@@ -1,0 +1,55 @@
+// Mass properties of a rounded box for a physics body, as a game would ask for them.
+#include <submoments/submoments.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace {
+
+struct vec2 {  // stands in for b2Vec2
+    float x;
+    float y;
+};
+
+int failures = 0;
+
+void check(bool ok, const char* what) {
+    if (!ok) {
+        std::printf("FAILED: %s\n", what);
+        ++failures;
+    }
+}
+
+}  // namespace
+
+int main() {
+    const std::vector<vec2> box = {{-2, -1}, {2, -1}, {2, 1}, {-2, 1}};
+
+    // The linear scheme is the polygon itself: a 4 x 2 rectangle.
+    const auto polygon = submoments::mass_properties<submoments::linear>(box, 0.5f);
+    check(static_cast<bool>(polygon), "linear mass properties ok");
+    check(std::fabs(polygon->mass - 4.0f) < 1e-5f, "mass = density * 8");
+    check(std::fabs(polygon->center[0]) < 1e-6f && std::fabs(polygon->center[1]) < 1e-6f, "center at 0");
+    check(std::fabs(polygon->rotational_inertia - 0.5f * 8.0f * (16.0f + 4.0f) / 12.0f) < 1e-4f, "inertia");
+
+    // A smooth body from the same control points: smaller, same center.
+    const auto rounded = submoments::mass_properties<submoments::cubic_bspline>(box);
+    check(static_cast<bool>(rounded) && rounded->mass > 0 && rounded->mass < 8, "rounded box area");
+
+    const auto empty = submoments::area<submoments::chaikin>(std::vector<vec2>{});
+    check(empty.status() == submoments::status::no_points, "empty input reports no_points");
+    check(submoments::describe(empty.status())[0] != '\0', "describe");
+
+    int schemes = 0;
+    submoments::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        const auto m = submoments::moments<scheme, scheme::max_degree>(box);
+        check(static_cast<bool>(m) && m(0, 0) > 0, "every scheme gives a positive area");
+        ++schemes;
+    });
+    check(schemes == 7, "seven schemes");
+
+    if (failures == 0) std::printf("consumer: all checks passed\n");
+    return failures == 0 ? 0 : 1;
+}
