@@ -1,0 +1,19 @@
+# The submoments command. Needs GMP (gmpxx) for --exact.
+if(NOT TARGET submoments::rational)
+  message(FATAL_ERROR "The submoments command needs GMP with C++ support (Debian: libgmp-dev), "
+                      "or configure with -DSUBMOMENTS_BUILD_CLI=OFF")
+endif()
+
+# Everything but main, so that the tests can link the parser and the writers.
+add_library(submoments_cli_core STATIC number.cpp points.cpp output.cpp svg.cpp)
+target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(submoments_cli_core PUBLIC submoments::rational)
+target_compile_features(submoments_cli_core PUBLIC cxx_std_17)
+target_compile_options(submoments_cli_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+
+add_executable(submoments-cli main.cpp)
+set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)
+target_link_libraries(submoments-cli PRIVATE submoments_cli_core)
+target_compile_options(submoments-cli PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+install(TARGETS submoments-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+

@@ -1,0 +1,139 @@
+#include "output.hpp"
+
+#include <charconv>
+#include <cstdio>
+
+namespace submoments_cli {
+namespace {
+
+// OpenCV names: m20 for the raw moment, mu20 for the central one.
+std::string moment_name(const char* prefix, int p, int q) {
+    return prefix + std::to_string(p) + std::to_string(q);
+}
+
+std::string json_value(const quantity& v, bool exact) {
+    return exact ? "\"" + v.exact + "\"" : seventeen_digits(v.value);
+}
+
+// Exact values beyond this length are shortened in the table (JSON keeps them whole):
+// a six-point moment can have thousands of digits.
+constexpr std::size_t longest_exact = 100;
+constexpr std::size_t digits_shown = 16;
+
+std::string shortened(const std::string& exact, bool& was_shortened) {
+    if (exact.size() <= longest_exact) return exact;
+    was_shortened = true;
+    const auto slash = exact.find('/');
+    auto part = [](const std::string& digits) {
+        const std::size_t sign = digits.size() && digits[0] == '-' ? 1 : 0;
+        return digits.substr(0, sign + digits_shown) + "...";
+    };
+    auto count = [](const std::string& digits) {
+        return std::to_string(digits.size() - (digits.size() && digits[0] == '-' ? 1 : 0));
+    };
+    if (slash == std::string::npos) return part(exact) + " (" + count(exact) + " digits)";
+    const std::string num = exact.substr(0, slash), den = exact.substr(slash + 1);
+    return part(num) + "/" + part(den) + " (" + count(num) + "/" + count(den) + " digits)";
+}
+
+std::string padded(std::string s, std::size_t width) {
+    if (s.size() < width) s.append(width - s.size(), ' ');
+    return s;
+}
+
+}  // namespace
+
+std::string shortest(double v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string seventeen_digits(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+std::string text_output(const std::vector<scheme_report>& reports) {
+    std::string out;
+    for (const scheme_report& r : reports) {
+        if (!out.empty()) out += '\n';
+        out += r.scheme;
+        if (!r.tension.empty()) out += " (tension " + std::string(r.tension) + ")";
+        out += ": " + std::to_string(r.n) + (r.n == 1 ? " control point" : " control points") +
+               (r.exact ? ", exact rational arithmetic\n" : ", double precision\n");
+
+        // Rows of name, value and (exact mode) the nearest double; the double comes first
+        // so that its column stays aligned however long the fractions are.
+        std::vector<std::array<std::string, 3>> rows;
+        bool any_shortened = false;
+        auto add = [&](std::string name, const quantity& v) {
+            if (r.exact) rows.push_back({std::move(name), shortest(v.value), shortened(v.exact, any_shortened)});
+            else rows.push_back({std::move(name), shortest(v.value), ""});
+        };
+        add("area", r.area);
+        if (r.has_centroid) {
+            const auto& c = r.centroid;
+            rows.push_back({"centroid", shortest(c[0].value) + ", " + shortest(c[1].value),
+                            r.exact ? shortened(c[0].exact, any_shortened) + ", " +
+                                          shortened(c[1].exact, any_shortened)
+                                    : ""});
+        } else {
+            rows.push_back({"centroid", "none", r.exact ? "none" : ""});
+        }
+        for (int d = 0; d <= r.degree; ++d)
+            for (int q = 0; q <= d; ++q) add(moment_name("m", d - q, q), r.raw[moment_index(d - q, q)]);
+        if (r.has_centroid)
+            for (int d = 2; d <= r.degree; ++d)
+                for (int q = 0; q <= d; ++q)
+                    add(moment_name("mu", d - q, q), r.central[moment_index(d - q, q)]);
+
+        const std::string double_heading = "nearest double";
+        std::size_t width = r.exact ? double_heading.size() : 0;
+        for (const auto& row : rows) width = std::max(width, row[1].size());
+        if (r.exact) {
+            out += "  " + padded("", 10) + padded(double_heading, width + 3) + "exact\n";
+            for (const auto& row : rows)
+                out += "  " + padded(row[0], 10) + padded(row[1], width + 3) + row[2] + '\n';
+            if (any_shortened) out += "  (long fractions are shortened here; --json prints them in full)\n";
+        } else {
+            for (const auto& row : rows) out += "  " + padded(row[0], 10) + row[1] + '\n';
+        }
+        if (!r.has_centroid)
+            out += std::string("  (") + submoments::describe(submoments::status::zero_area) +
+                   ", nor central moments)\n";
+    }
+    return out;
+}
+
+std::string json_output(const std::vector<scheme_report>& reports) {
+    std::string out;
+    for (const scheme_report& r : reports) {
+        out += "{\"scheme\": \"" + std::string(r.scheme) + "\", \"n\": " + std::to_string(r.n) +
+               ", \"exact\": " + (r.exact ? "true" : "false") +
+               ", \"degree\": " + std::to_string(r.degree) +
+               ", \"area\": " + json_value(r.area, r.exact);
+        if (r.has_centroid)
+            out += ", \"centroid\": [" + json_value(r.centroid[0], r.exact) + ", " +
+                   json_value(r.centroid[1], r.exact) + "]";
+        else
+            out += ", \"centroid\": null";
+        for (int d = 0; d <= r.degree; ++d)
+            for (int q = 0; q <= d; ++q)
+                out += ", \"" + moment_name("m", d - q, q) +
+                       "\": " + json_value(r.raw[moment_index(d - q, q)], r.exact);
+        for (int d = 2; d <= r.degree; ++d)
+            for (int q = 0; q <= d; ++q)
+                out += ", \"" + moment_name("mu", d - q, q) + "\": " +
+                       (r.has_centroid ? json_value(r.central[moment_index(d - q, q)], r.exact)
+                                       : std::string("null"));
+        if (!r.has_centroid)
+            out += std::string(", \"reason\": \"") + submoments::describe(submoments::status::zero_area) +
+                   "; the central moments are undefined\"";
+        out += "}\n";
+    }
+    return out;
+}
+
+}  // namespace submoments_cli

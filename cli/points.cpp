@@ -1,0 +1,147 @@
+#include "points.hpp"
+
+#include "number.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace submoments_cli {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r'; }
+
+std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+// Splits a line into fields: runs of white space, or one comma with optional white space
+// around it, separate them. Returns false for a stray comma (leading, trailing, doubled).
+bool split_fields(std::string_view line, std::vector<std::string_view>& fields) {
+    fields.clear();
+    std::size_t i = 0;
+    const std::size_t n = line.size();
+    while (i < n) {
+        std::size_t begin = i;
+        while (i < n && !is_space(line[i]) && line[i] != ',') ++i;
+        if (i == begin) return false;  // a comma where a number should be
+        fields.push_back(line.substr(begin, i - begin));
+        while (i < n && is_space(line[i])) ++i;
+        if (i < n && line[i] == ',') {
+            ++i;
+            while (i < n && is_space(line[i])) ++i;
+            if (i == n) return false;  // trailing comma
+        }
+    }
+    return true;
+}
+
+const char* count_word(std::size_t n) {
+    switch (n) {
+    case 1: return "one";
+    case 3: return "three";
+    case 4: return "four";
+    default: return nullptr;
+    }
+}
+
+}  // namespace
+
+std::string quoted(std::string_view text) {
+    constexpr std::size_t limit = 60;
+    std::string r = "\"";
+    for (std::size_t i = 0; i < text.size() && i < limit; ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        r += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
+    }
+    if (text.size() > limit) r += "...";
+    r += '"';
+    return r;
+}
+
+bool parse_points(std::string_view text, point_list& out, std::string& error) {
+    out.points.clear();
+    out.lines.clear();
+    std::vector<std::string_view> fields;
+    long line_number = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        const std::string_view line = trimmed(text.substr(pos, end - pos));
+        pos = end + 1;
+        ++line_number;
+        if (line.empty() || line.front() == '#') continue;
+
+        const std::string prefix = "line " + std::to_string(line_number) + ": ";
+        if (!split_fields(line, fields)) {
+            error = prefix + "expected two numbers, got " + quoted(line);
+            return false;
+        }
+        if (fields.size() != 2) {
+            const char* word = count_word(fields.size());
+            error = prefix + "expected two numbers, got " +
+                    (word ? std::string(word) : std::to_string(fields.size()) + " fields") + ": " +
+                    quoted(line);
+            return false;
+        }
+        std::array<mpq_class, 2> point;
+        for (std::size_t k = 0; k < 2; ++k) {
+            parsed_number number = parse_number(fields[k]);
+            switch (number.error) {
+            case number_error::none: break;
+            case number_error::malformed:
+                error = prefix + "expected two numbers, got " + quoted(line) + " (" +
+                        quoted(fields[k]) + " is not a number)";
+                return false;
+            case number_error::zero_denominator:
+                error = prefix + quoted(fields[k]) + " divides by zero";
+                return false;
+            case number_error::non_finite:
+                error = prefix + "non-finite value " + quoted(fields[k]);
+                return false;
+            case number_error::huge_exponent:
+                error = prefix + quoted(fields[k]) + " has an exponent beyond +-" +
+                        std::to_string(max_exponent);
+                return false;
+            }
+            point[k] = std::move(number.value);
+        }
+        out.points.push_back(std::move(point));
+        out.lines.push_back(line_number);
+    }
+    if (out.points.empty()) {
+        error = line_number == 0 ? "no points: the input is empty"
+                                 : "no points: all " + std::to_string(line_number) +
+                                       (line_number == 1 ? " line is" : " lines are") +
+                                       " blank or comments";
+        return false;
+    }
+    return true;
+}
+
+bool read_text(const std::string& path, std::string& text, std::string& error) {
+    const bool from_stdin = path == "-";
+    std::FILE* file = from_stdin ? stdin : std::fopen(path.c_str(), "rb");
+    if (!file) {
+        error = "cannot read " + quoted(path) + ": " + std::strerror(errno);
+        return false;
+    }
+    text.clear();
+    char buffer[1 << 16];
+    std::size_t got;
+    while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, got);
+    const bool failed = std::ferror(file) != 0;
+    const int saved_errno = errno;
+    if (!from_stdin) std::fclose(file);
+    if (failed) {
+        error = "cannot read " + quoted(from_stdin ? "standard input" : path) + ": " +
+                std::strerror(saved_errno);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace submoments_cli

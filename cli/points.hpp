@@ -1,0 +1,30 @@
+#pragma once
+// Reading control points: one point per line, two numbers separated by white
+// space or a comma; blank lines and lines starting with '#' are skipped.
+
+#include <gmpxx.h>
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace submoments_cli {
+
+struct point_list {
+    std::vector<std::array<mpq_class, 2>> points;  ///< exact, as written
+    std::vector<long> lines;                       ///< 1-based line number of each point
+};
+
+/// Parses the whole text. On failure returns false and sets `error` to a one-line message
+/// starting with "line N: " (or "no points ..." when there is none), without the source name.
+bool parse_points(std::string_view text, point_list& out, std::string& error);
+
+/// Reads a file ("-" is standard input) into `text`; on failure sets `error` to
+/// `cannot read "name": reason`.
+bool read_text(const std::string& path, std::string& text, std::string& error);
+
+/// `text` quoted for a message: control characters shown as '?', long texts cut with "...".
+std::string quoted(std::string_view text);
+
+}  // namespace submoments_cli

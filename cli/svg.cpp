@@ -1,0 +1,270 @@
+#include "svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace submoments_cli {
+namespace {
+
+constexpr double cell_width = 320, caption_height = 70;
+constexpr double max_plot_height = 280, min_plot_height = 150;
+constexpr double padding = 14, title_height = 40;
+constexpr int max_columns = 4;
+
+constexpr const char* curve_color = "#1f4e8c";
+constexpr const char* fill_color = "#dbe8f5";
+constexpr const char* polygon_color = "#8a8a8a";
+constexpr const char* moment_color = "#c0392b";
+
+std::string num(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", v);
+    std::string s = buffer;
+    if (s == "-0.00") s = "0.00";
+    return s;
+}
+
+std::string escaped(std::string_view text) {
+    std::string r;
+    for (char c : text) {
+        switch (c) {
+        case '&': r += "&amp;"; break;
+        case '<': r += "&lt;"; break;
+        case '>': r += "&gt;"; break;
+        case '"': r += "&quot;"; break;
+        default:
+            r += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+        }
+    }
+    return r;
+}
+
+std::string approx(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+// "17/16 ≈ 1.0625" when the exact value is short, otherwise the approximation alone.
+std::string caption_value(const quantity& v, bool exact) {
+    if (exact && !v.exact.empty()) {
+        if (v.exact == approx(v.value)) return v.exact;
+        if (v.exact.size() <= 16) return v.exact + " \u2248 " + approx(v.value);
+        return "\u2248 " + approx(v.value);
+    }
+    return approx(v.value);
+}
+
+struct box {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+    double x1 = -x0, y1 = -x0;
+    void add(double x, double y) {
+        x0 = std::min(x0, x); x1 = std::max(x1, x);
+        y0 = std::min(y0, y); y1 = std::max(y1, y);
+    }
+};
+
+// World to screen for one panel: same scale on both axes, y pointing up.
+struct view {
+    double scale = 1, cx = 0, cy = 0, sx = 0, sy = 0;
+    double x(double wx) const { return sx + (wx - cx) * scale; }
+    double y(double wy) const { return sy - (wy - cy) * scale; }
+};
+
+bool all_finite(const std::vector<std::array<double, 2>>& pts) {
+    return std::all_of(pts.begin(), pts.end(),
+                       [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
+}
+
+std::string point_list(const std::vector<std::array<double, 2>>& pts, const view& v) {
+    std::string s;
+    for (const auto& p : pts) {
+        if (!s.empty()) s += ' ';
+        s += num(v.x(p[0])) + "," + num(v.y(p[1]));
+    }
+    return s;
+}
+
+constexpr double axis_overshoot = 1.3;  // axes a little longer than the ellipse
+
+// What a panel shows, in world coordinates: polygon, curve and the drawn axes.
+box content_box(const panel& pn) {
+    const scheme_report& r = *pn.report;
+    const principal_axes axes = principal_axes_of(r);
+    const double cx = r.centroid[0].value, cy = r.centroid[1].value;
+    const double ux = std::cos(axes.angle), uy = std::sin(axes.angle);
+    box b;
+    for (const auto& p : pn.control) b.add(p[0], p[1]);
+    for (const auto& p : pn.curve) b.add(p[0], p[1]);
+    if (axes.valid) {
+        for (double s : {-axis_overshoot, axis_overshoot}) {
+            b.add(cx + s * axes.major * ux, cy + s * axes.major * uy);
+            b.add(cx - s * axes.minor * uy, cy + s * axes.minor * ux);
+        }
+    }
+    return b;
+}
+
+void draw_panel(std::string& out, const panel& pn, double left, double top, double plot_height) {
+    const scheme_report& r = *pn.report;
+    const principal_axes axes = principal_axes_of(r);
+    const double cx = r.centroid[0].value, cy = r.centroid[1].value;
+    const double ux = std::cos(axes.angle), uy = std::sin(axes.angle);
+    const double cell_height = plot_height + caption_height;
+
+    out += "<g class=\"panel\" data-scheme=\"" + escaped(r.scheme) + "\">\n";
+    out += "<rect x=\"" + num(left + 4) + "\" y=\"" + num(top + 4) + "\" width=\"" +
+           num(cell_width - 8) + "\" height=\"" + num(cell_height - 8) +
+           "\" rx=\"6\" fill=\"none\" stroke=\"#e2e2e2\"/>\n";
+
+    const bool drawable = all_finite(pn.control) && all_finite(pn.curve) &&
+                          (!r.has_centroid || (std::isfinite(cx) && std::isfinite(cy)));
+    if (drawable) {
+        const box b = content_box(pn);
+        const double w = std::max(b.x1 - b.x0, 0.0), h = std::max(b.y1 - b.y0, 0.0);
+        const double room_x = cell_width - 2 * padding, room_y = plot_height - 2 * padding;
+        view v;
+        const double extent = std::max(w / room_x, h / room_y);
+        v.scale = extent > 0 ? 1 / extent : 1;
+        v.cx = (b.x0 + b.x1) / 2;
+        v.cy = (b.y0 + b.y1) / 2;
+        v.sx = left + cell_width / 2;
+        v.sy = top + plot_height / 2 + 4;
+
+        out += "<polygon class=\"limit-curve\" points=\"" + point_list(pn.curve, v) +
+               "\" fill=\"" + fill_color + "\" stroke=\"" + curve_color +
+               "\" stroke-width=\"2\" stroke-linejoin=\"round\"/>\n";
+        out += "<polygon class=\"control-polygon\" points=\"" + point_list(pn.control, v) +
+               "\" fill=\"none\" stroke=\"" + polygon_color +
+               "\" stroke-width=\"1\" stroke-dasharray=\"5 3\"/>\n";
+        for (const auto& p : pn.control)
+            out += "<circle class=\"control-point\" cx=\"" + num(v.x(p[0])) + "\" cy=\"" +
+                   num(v.y(p[1])) + "\" r=\"2.5\" fill=\"" + polygon_color + "\"/>\n";
+        if (axes.valid) {
+            const double deg = -axes.angle * 180 / 3.14159265358979323846;  // y is flipped
+            out += "<ellipse class=\"inertia-ellipse\" cx=\"" + num(v.x(cx)) + "\" cy=\"" +
+                   num(v.y(cy)) + "\" rx=\"" + num(axes.major * v.scale) + "\" ry=\"" +
+                   num(axes.minor * v.scale) + "\" transform=\"rotate(" + num(deg) + " " +
+                   num(v.x(cx)) + " " + num(v.y(cy)) + ")\" fill=\"none\" stroke=\"" +
+                   moment_color + "\" stroke-width=\"1.3\"/>\n";
+            auto line = [&](const char* which, double dx, double dy) {
+                out += std::string("<line class=\"principal-axis ") + which + "\" x1=\"" +
+                       num(v.x(cx - dx)) + "\" y1=\"" + num(v.y(cy - dy)) + "\" x2=\"" +
+                       num(v.x(cx + dx)) + "\" y2=\"" + num(v.y(cy + dy)) + "\" stroke=\"" +
+                       moment_color + "\" stroke-width=\"1.3\" stroke-dasharray=\"7 3 2 3\"/>\n";
+            };
+            line("major", axis_overshoot * axes.major * ux, axis_overshoot * axes.major * uy);
+            line("minor", -axis_overshoot * axes.minor * uy, axis_overshoot * axes.minor * ux);
+        }
+        if (r.has_centroid)
+            out += "<circle class=\"centroid\" cx=\"" + num(v.x(cx)) + "\" cy=\"" + num(v.y(cy)) +
+                   "\" r=\"4.5\" fill=\"" + moment_color + "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+    } else {
+        out += "<text x=\"" + num(left + cell_width / 2) + "\" y=\"" + num(top + plot_height / 2) +
+               "\" text-anchor=\"middle\" font-size=\"12\">coordinates beyond double range</text>\n";
+    }
+
+    // Caption: scheme, area, centroid.
+    const double base = top + plot_height + 16;
+    std::string name(r.scheme);
+    if (!r.tension.empty()) name += " (\u03c9 = " + std::string(r.tension) + ")";
+    out += "<text class=\"caption\" x=\"" + num(left + cell_width / 2) + "\" y=\"" + num(base) +
+           "\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">" + escaped(name) +
+           "</text>\n";
+    out += "<text class=\"caption\" x=\"" + num(left + cell_width / 2) + "\" y=\"" + num(base + 19) +
+           "\" text-anchor=\"middle\" font-size=\"12.5\">area " +
+           escaped(caption_value(r.area, r.exact)) + "</text>\n";
+    const std::string centroid =
+        r.has_centroid ? "centroid (" + approx(cx) + ", " + approx(cy) + ")"
+                       : std::string("zero area: no centroid");
+    out += "<text class=\"caption\" x=\"" + num(left + cell_width / 2) + "\" y=\"" + num(base + 36) +
+           "\" text-anchor=\"middle\" font-size=\"12.5\" fill=\"#555\">" + escaped(centroid) +
+           "</text>\n";
+    out += "</g>\n";
+}
+
+void draw_legend(std::string& out, double left, double top, double cell_height) {
+    out += "<g class=\"legend\" font-size=\"13\">\n";
+    double y = top + cell_height / 2 - 68;
+    const double x = left + 40, text_x = left + 100;
+    auto label = [&](const char* text) {
+        out += "<text x=\"" + num(text_x) + "\" y=\"" + num(y + 4.5) + "\">" + text + "</text>\n";
+        y += 34;
+    };
+    out += "<line x1=\"" + num(x) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + 44) + "\" y2=\"" +
+           num(y) + "\" stroke=\"" + polygon_color + "\" stroke-dasharray=\"5 3\"/>\n";
+    out += "<circle cx=\"" + num(x) + "\" cy=\"" + num(y) + "\" r=\"2.5\" fill=\"" + polygon_color +
+           "\"/><circle cx=\"" + num(x + 44) + "\" cy=\"" + num(y) + "\" r=\"2.5\" fill=\"" +
+           polygon_color + "\"/>\n";
+    label("control polygon");
+    out += "<rect x=\"" + num(x) + "\" y=\"" + num(y - 7) + "\" width=\"44\" height=\"14\" fill=\"" +
+           fill_color + "\" stroke=\"" + curve_color + "\" stroke-width=\"2\"/>\n";
+    label("limit curve");
+    out += "<circle cx=\"" + num(x + 22) + "\" cy=\"" + num(y) + "\" r=\"4.5\" fill=\"" + moment_color +
+           "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+    label("centroid");
+    out += "<line x1=\"" + num(x) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + 44) + "\" y2=\"" +
+           num(y) + "\" stroke=\"" + moment_color + "\" stroke-width=\"1.3\" stroke-dasharray=\"7 3 2 3\"/>\n";
+    label("principal axes");
+    out += "<ellipse cx=\"" + num(x + 22) + "\" cy=\"" + num(y) + "\" rx=\"22\" ry=\"9\" fill=\"none\" stroke=\"" +
+           moment_color + "\" stroke-width=\"1.3\"/>\n";
+    label("ellipse of equal inertia");
+    out += "</g>\n";
+}
+
+}  // namespace
+
+principal_axes principal_axes_of(const scheme_report& r) {
+    principal_axes a;
+    if (!r.has_centroid || r.central.size() < moment_index(0, 2) + 1) return a;
+    const double area = r.area.value;
+    const double s = area < 0 ? -1 : 1;
+    const double m20 = s * r.central[moment_index(2, 0)].value;
+    const double m11 = s * r.central[moment_index(1, 1)].value;
+    const double m02 = s * r.central[moment_index(0, 2)].value;
+    const double mean = (m20 + m02) / 2, radius = std::hypot((m20 - m02) / 2, m11);
+    const double lambda1 = mean + radius, lambda2 = mean - radius;
+    if (!(lambda1 > 0) || !std::isfinite(lambda1) || !(std::fabs(area) > 0)) return a;
+    a.valid = true;
+    a.angle = 0.5 * std::atan2(2 * m11, m20 - m02);
+    a.major = 2 * std::sqrt(lambda1 / std::fabs(area));
+    a.minor = lambda2 > 0 ? 2 * std::sqrt(lambda2 / std::fabs(area)) : 0;
+    return a;
+}
+
+std::string svg_picture(std::string_view title, const std::vector<panel>& panels) {
+    const int cells = static_cast<int>(panels.size()) + 1;  // the last one is the legend
+    const int columns = std::min(cells, max_columns);
+    const int rows = (cells + columns - 1) / columns;
+    // As tall as the most upright panel needs, so that wide curves leave no empty band.
+    double plot_height = min_plot_height;
+    for (const panel& pn : panels) {
+        if (!all_finite(pn.control) || !all_finite(pn.curve)) continue;
+        const box b = content_box(pn);
+        const double w = b.x1 - b.x0, h = b.y1 - b.y0;
+        const double room_x = cell_width - 2 * padding;
+        const double needed = w > 0 ? h / w * room_x + 2 * padding : max_plot_height;
+        plot_height = std::max(plot_height, std::min(needed, max_plot_height));
+    }
+    const double cell_height = plot_height + caption_height;
+    const double width = columns * cell_width, height = title_height + rows * cell_height;
+
+    std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
+           num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
+           "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+    out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    out += "<text class=\"title\" x=\"16\" y=\"27\" font-size=\"17\">" + escaped(title) + "</text>\n";
+    for (int i = 0; i < cells; ++i) {
+        const double left = (i % columns) * cell_width;
+        const double top = title_height + (i / columns) * cell_height;
+        if (i + 1 < cells) draw_panel(out, panels[static_cast<std::size_t>(i)], left, top, plot_height);
+        else draw_legend(out, left, top, cell_height);
+    }
+    out += "</svg>\n";
+    return out;
+}
+
+}  // namespace submoments_cli

@@ -1,0 +1,23 @@
+# Tests of the submoments command: unit tests of its parser (Catch2) and tests that run the
+# executable (a Python 3 script, standard library only).
+if(NOT TARGET submoments-cli)
+  return()  # configured with SUBMOMENTS_BUILD_CLI=OFF
+endif()
+
+add_executable(test_cli_parsing test_number.cpp test_points.cpp)
+target_link_libraries(test_cli_parsing PRIVATE submoments_cli_core submoments_test_main)
+submoments_strict_warnings(test_cli_parsing)
+catch_discover_tests(test_cli_parsing TEST_PREFIX "cli.")
+
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(WARNING "python3 not found: the tests that run the submoments command are skipped")
+  return()
+endif()
+foreach(_check paper_values json exact_and_double bad_input svg)
+  add_test(NAME cli.command.${_check}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_command.py ${_check}
+                   $<TARGET_FILE:submoments-cli> ${PROJECT_SOURCE_DIR}/cli/examples
+                   ${CMAKE_CURRENT_BINARY_DIR}/work)
+  set_tests_properties(cli.command.${_check} PROPERTIES TIMEOUT 120)
+endforeach()

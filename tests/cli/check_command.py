@@ -1,0 +1,361 @@
+#!/usr/bin/env python3
+"""Runs the submoments command and checks what it prints (Python 3, standard library only).
+
+usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
+CHECK is one of paper_values, json, exact_and_double, bad_input, svg.
+"""
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from fractions import Fraction as F
+
+SCHEMES = ["linear", "chaikin", "cubic-bspline", "dual-three-point", "four-point",
+           "dual-c2-four-point", "six-point"]
+
+WHALE = "0 0\n2 0\n2 1\n1/3 1/4\n0 1\n"
+SQUARE = "0 0\n1 0\n1 1\n0 1\n"
+CHAIKIN_EXAMPLE = "0 -1\n0 -1\n1 0\n1/2 1/2\n0 0\n0 0\n-1/2 1/2\n-1 0\n"
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def run(args, stdin=""):
+    r = subprocess.run([COMMAND] + args, input=stdin, capture_output=True, text=True, timeout=60)
+    return r.returncode, r.stdout, r.stderr
+
+
+def run_json(args, stdin=""):
+    code, out, err = run(args + ["--json"], stdin)
+    check(code == 0, f"{args}: exit status {code}, stderr {err!r}")
+    return [json.loads(line) for line in out.splitlines()]
+
+
+def one(args, stdin):
+    objects = run_json(args, stdin)
+    check(len(objects) == 1, f"{args}: expected one JSON object, got {len(objects)}")
+    return objects[0]
+
+
+def exact(obj, key):
+    return F(obj[key])
+
+
+# ---------------------------------------------------------------------------
+def check_paper_values():
+    """The paper's exact values (reading notes, 'Example curves')."""
+    def expect(scheme, points, key, value):
+        obj = one(["--exact", "--scheme", scheme], points)
+        if key == "centroid":
+            got = tuple(F(c) for c in obj["centroid"])
+            check(got == tuple(value), f"{scheme} centroid: {got} != {value}")
+        elif key == "centroid_x" or key == "centroid_y":
+            got = F(obj["centroid"][0 if key == "centroid_x" else 1])
+            check(got == value, f"{scheme} {key}: {got} != {value}")
+        else:
+            check(exact(obj, key) == value, f"{scheme} {key}: {obj[key]} != {value}")
+
+    expect("linear", WHALE, "area", F(5, 4))
+    expect("linear", WHALE, "centroid", (F(17, 15), F(7, 20)))
+    for key, value in [("mu20", F(167, 360)), ("mu11", F(11, 240)), ("mu02", F(131, 1920))]:
+        expect("linear", WHALE, key, value)
+
+    expect("chaikin", CHAIKIN_EXAMPLE, "area", F(11, 8))
+    expect("chaikin", CHAIKIN_EXAMPLE, "centroid", (F(0), F(-21, 110)))
+    for key, value in [("m20", F(2161, 8960)), ("m11", F(0)), ("m02", F(1607, 8960)),
+                       ("mu20", F(118855, 492800)), ("mu11", F(0)), ("mu02", F(63689, 492800))]:
+        expect("chaikin", CHAIKIN_EXAMPLE, key, value)
+    expect("chaikin", WHALE, "area", F(17, 16))
+
+    expect("cubic-bspline", WHALE, "area", F(8, 9))
+    expect("cubic-bspline", WHALE, "centroid", (F(125639, 120960), F(59257, 161280)))
+    for key, value in [("mu20", F(3719211599, 16460236800)), ("mu11", F(2119004507, 241416806400)),
+                       ("mu02", F(7388274661, 321889075200))]:
+        expect("cubic-bspline", WHALE, key, value)
+
+    expect("dual-three-point", WHALE, "area", F(1456445, 850944))
+    expect("dual-three-point", WHALE, "centroid",
+           (F(44666484485295089, 36926311571244900), F(33257983105353359, 98470164189986400)))
+    expect("four-point", WHALE, "area", F(446389, 266112))
+    expect("four-point", WHALE, "centroid",
+           (F(7692606932638356977, 6491763064547046864), F(5697393899777829797, 17311368172125458304)))
+    expect("dual-c2-four-point", WHALE, "area", F(1039624553635, 653968982016))
+    expect("dual-c2-four-point", WHALE, "centroid_y",
+           F(2706172510094823837432727436746091081555329, 8312373926312458983933376110384234940496640))
+    expect("six-point", WHALE, "area", F(9289987092625307, 5099514025231584))
+    obj = one(["--exact", "--scheme", "six-point"], WHALE)
+    cx, cy = (F(c) for c in obj["centroid"])
+    check(abs(cx - F("1.1968140670298726921163719109")) < F(1, 10**27), f"six-point centroid x {float(cx)}")
+    check(abs(cy - F("0.3204095150018018167480889714")) < F(1, 10**27), f"six-point centroid y {float(cy)}")
+
+    # The unit square as a function of the tension (reading notes).
+    w = F(1, 32)
+    expect("dual-three-point", SQUARE, "area",
+           (50 + 1003 * w + 8568 * w**2 + 42048 * w**3 + 96768 * w**4) / (60 + 90 * w + 2160 * w**2))
+    w = F(1, 16)
+    expect("four-point", SQUARE, "area",
+           (3 + 7 * w + 11 * w**2 + 16 * w**3) / (3 - 9 * w + 27 * w**2 - 24 * w**3 + 48 * w**4))
+    expect("dual-c2-four-point", SQUARE, "area", F(133808579579, 102182653440))
+    expect("linear", SQUARE, "centroid", (F(1, 2), F(1, 2)))
+    for key, value in [("mu20", F(1, 12)), ("mu11", F(0)), ("mu02", F(1, 12))]:
+        expect("linear", SQUARE, key, value)
+
+    # The same values in the text table, and from the example file.
+    code, out, err = run(["--exact", "--scheme", "linear", os.path.join(EXAMPLES, "whale.txt")])
+    check(code == 0 and err == "", f"whale.txt: exit {code}, stderr {err!r}")
+    for text in ["5/4", "17/15, 7/20", "167/360", "11/240", "131/1920"]:
+        check(re.search(r"\s" + re.escape(text) + r"\n", out) is not None, f"text output lacks {text}:\n{out}")
+    code, out, err = run(["--exact", "--scheme", "chaikin", os.path.join(EXAMPLES, "chaikin-example.txt")])
+    # the notes write the central moments over 492800, unreduced: 118855/492800 is 2161/8960
+    for text in ["11/8", "0, -21/110", str(F(118855, 492800)), str(F(63689, 492800))]:
+        check(re.search(r"\s" + re.escape(text) + r"\n", out) is not None, f"text output lacks {text}:\n{out}")
+
+    # Orientation: clockwise negates every moment.
+    reverse = "".join(reversed(WHALE.splitlines(keepends=True)))
+    for scheme in SCHEMES:
+        a = one(["--exact", "--scheme", scheme], WHALE)
+        b = one(["--exact", "--scheme", scheme], reverse)
+        check(exact(b, "area") == -exact(a, "area"), f"{scheme}: reversal does not negate the area")
+        check(b["centroid"] == a["centroid"], f"{scheme}: reversal moves the centroid")
+        check(exact(b, "mu20") == -exact(a, "mu20"), f"{scheme}: reversal does not negate mu20")
+
+    # Decimals are read exactly in --exact mode.
+    a = one(["--exact", "--scheme", "linear"], "0 0\n0.1 0\n0.1 0.1\n0 0.1\n")
+    check(exact(a, "area") == F(1, 100), f"0.1 square: area {a['area']}")
+
+
+# ---------------------------------------------------------------------------
+FRACTION = re.compile(r"-?\d+(/\d+)?")
+
+
+def moment_keys(degree):
+    raw = [f"m{d - q}{q}" for d in range(degree + 1) for q in range(d + 1)]
+    central = [f"mu{d - q}{q}" for d in range(2, degree + 1) for q in range(d + 1)]
+    return raw, central
+
+
+def check_json():
+    for degree in (0, 1, 2, 3):
+        schemes = [s for s in SCHEMES if not (degree == 3 and s == "six-point")]
+        for mode in (["--exact"], []):
+            for scheme in schemes:
+                args = mode + ["--scheme", scheme, "--degree", str(degree)]
+                code, out, err = run(args + ["--json"], WHALE)
+                check(code == 0, f"{args}: exit {code}: {err}")
+                lines = out.splitlines()
+                check(len(lines) == 1, f"{args}: {len(lines)} lines")
+                obj = json.loads(lines[0])
+                raw, central = moment_keys(degree)
+                keys = ["scheme", "n", "exact", "degree", "area", "centroid"] + raw + central
+                check(list(obj) == keys, f"{args}: keys {list(obj)} != {keys}")
+                check(obj["scheme"] == scheme and obj["n"] == 5 and obj["degree"] == degree
+                      and obj["exact"] == bool(mode), f"{args}: header {obj}")
+                values = [obj["area"]] + obj["centroid"] + [obj[k] for k in raw + central]
+                if mode:
+                    check(all(isinstance(v, str) and FRACTION.fullmatch(v) for v in values),
+                          f"{args}: exact values must be strings of fractions: {values}")
+                else:
+                    check(all(isinstance(v, float) or isinstance(v, int) for v in values),
+                          f"{args}: double values must be numbers")
+                    # 17 significant digits, as printf("%.17g") writes them
+                    tokens = []
+                    json.loads(lines[0], parse_float=tokens.append, parse_int=tokens.append)
+                    for token in tokens:
+                        check(token == "%.17g" % float(token), f"{args}: {token} is not %.17g")
+        # all schemes, one object per line, in order
+        if degree <= 2:
+            objs = run_json(["--degree", str(degree)], WHALE)
+            check([o["scheme"] for o in objs] == SCHEMES, f"--scheme all: {[o['scheme'] for o in objs]}")
+
+    # Zero area: centroid and central moments are null, and the object says why.
+    for mode in (["--exact"], []):
+        for scheme in SCHEMES:
+            obj = one(mode + ["--scheme", scheme], "0 0\n1 0\n3 0\n")
+            check(obj["area"] in ("0", 0), f"{scheme}: flat curve area {obj['area']}")
+            check(obj["centroid"] is None and obj["mu20"] is None and obj["mu11"] is None
+                  and obj["mu02"] is None, f"{scheme}: flat curve {obj}")
+            check(isinstance(obj.get("reason"), str) and "zero" in obj["reason"], f"{scheme}: no reason in {obj}")
+
+
+# ---------------------------------------------------------------------------
+def check_exact_and_double():
+    """Exact and double agree to double precision, also far from the origin."""
+    # Far from the origin; written as the exact fractions of the doubles, so that both
+    # modes read the same points.
+    far = "".join(f"{F(1e6 + float(F(x)))} {F(-2e6 + float(F(y)))}\n"
+                  for x, y in (line.split() for line in WHALE.splitlines()))
+    star = open(os.path.join(EXAMPLES, "star.txt")).read()
+    for name, points in [("whale", WHALE), ("square", SQUARE), ("chaikin example", CHAIKIN_EXAMPLE),
+                         ("star", star), ("far whale", far)]:
+        for degree in (2, 3):
+            schemes = [s for s in SCHEMES if degree == 2 or s != "six-point"]
+            for scheme in schemes:
+                e = one(["--exact", "--scheme", scheme, "--degree", str(degree)], points)
+                d = one(["--scheme", scheme, "--degree", str(degree)], points)
+                raw, central = moment_keys(degree)
+                diameter = 2.5  # of every test curve
+                center = max(abs(float(F(c))) for c in e["centroid"])
+
+                def close(key, got, want, scale):
+                    ok = abs(got - float(want)) <= 1e-12 * scale
+                    check(ok, f"{name}, {scheme}, {key}: double {got!r} vs exact {float(want)!r}")
+
+                close("area", d["area"], F(e["area"]), abs(float(F(e["area"]))))
+                for i in range(2):
+                    close("centroid", d["centroid"][i], F(e["centroid"][i]), diameter + center * 1e-4)
+                for key in central:
+                    k = int(key[2]) + int(key[3])
+                    close(key, d[key], F(e[key]), abs(float(F(e["area"]))) * diameter ** k)
+                if name != "far whale":  # raw moments of a far curve are ill-conditioned in double
+                    for key in raw:
+                        k = int(key[1]) + int(key[2])
+                        close(key, d[key], F(e[key]), abs(float(F(e["area"]))) * 3 ** k)
+
+
+# ---------------------------------------------------------------------------
+def check_bad_input():
+    os.makedirs(WORK, exist_ok=True)
+    svg = os.path.join(WORK, "bad.svg")
+    cases = [
+        # (arguments, standard input, expected part of the message)
+        ([], "0 0\n1 0\n1.5 x\n", 'line 3: expected two numbers, got "1.5 x" ("x" is not a number)'),
+        ([], "# c\n\n0 0\n1.2.3 0\n", 'line 4: expected two numbers, got "1.2.3 0" ("1.2.3" is not a number)'),
+        ([], "0 0\n5\n", 'line 2: expected two numbers, got one: "5"'),
+        ([], "0 0\n1 2 3\n", 'line 2: expected two numbers, got three: "1 2 3"'),
+        ([], "0 0\n1,,2\n", 'line 2: expected two numbers, got "1,,2"'),
+        ([], "", "no points: the input is empty"),
+        ([], "# only a comment\n\n", "no points: all 2 lines are blank or comments"),
+        ([], "0 0\ninf 1\n", 'line 2: non-finite value "inf"'),
+        (["--exact"], "0 NaN\n", 'line 1: non-finite value "NaN"'),
+        ([], "0 0\n1/0 1\n", 'line 2: "1/0" divides by zero'),
+        ([], "0 0\n1e400 1\n", "line 2: a coordinate is too large for double precision; try --exact"),
+        ([], "1e99999 0\n", 'line 1: "1e99999" has an exponent beyond +-10000'),
+        (["--scheme", "loop"], WHALE, 'unknown scheme "loop"; the schemes are linear, chaikin,'),
+        (["--scheme"], WHALE, "--scheme needs a value"),
+        (["--degree", "9"], WHALE, "--degree 9 is beyond the tables of linear, which go up to degree 3"),
+        (["--degree", "two"], WHALE, '--degree expects a whole number, got "two"'),
+        (["--frobnicate"], WHALE, 'unknown option "--frobnicate"'),
+        ([os.path.join(WORK, "no-such-file.txt")], "", 'no-such-file.txt": No such file or directory'),
+        ([WORK], "", "Is a directory"),
+        (["a.txt", "b.txt"], "", 'more than one input file: "a.txt" and "b.txt"'),
+        (["--svg", os.path.join(WORK, "no-such-dir", "x.svg")], WHALE, 'cannot write "'),
+    ]
+    for args, stdin, message in cases:
+        if os.path.exists(svg):
+            os.remove(svg)
+        code, out, err = run(["--svg", svg] + args if "--svg" not in args else args, stdin)
+        check(code == 2, f"{args} {stdin!r}: exit status {code}, want 2")
+        check(out == "", f"{args} {stdin!r}: stdout not empty: {out!r}")
+        check(err.count("\n") == 1 and err.startswith("submoments: ") and message in err,
+              f"{args} {stdin!r}: message {err!r} lacks {message!r}")
+        check(not os.path.exists(svg), f"{args}: an SVG was written despite the error")
+
+    # A file name is part of the message.
+    bad = os.path.join(WORK, "bad.txt")
+    with open(bad, "w") as f:
+        f.write("0 0\n1 x\n")
+    code, out, err = run([bad])
+    check(code == 2 and err.startswith(f"submoments: {bad}, line 2: "), f"file message: {err!r}")
+
+    # What is accepted: CRLF, commas, comments, stdin as "-", --exact with 1e400, --help.
+    for args, stdin in [([], "0 0\r\n1 0\r\n1 1\r\n"), ([], "# c\n0,0\n1 ,0\n 1, 1 \n"),
+                        (["-"], SQUARE), (["--exact"], "0 0\n1e400 0\n0 1\n")]:
+        code, out, err = run(args, stdin)
+        check(code == 0 and err == "" and out, f"{args} {stdin!r}: exit {code}, {err!r}")
+    code, out, err = run(["--help"])
+    check(code == 0 and out.startswith("usage: submoments"), "--help")
+
+
+# ---------------------------------------------------------------------------
+SVG_NS = "{http://www.w3.org/2000/svg}"
+
+
+def points_of(element):
+    return [tuple(map(float, p.split(","))) for p in element.get("points").split()]
+
+
+def check_svg_file(path, schemes, control, exact_objs):
+    root = ET.parse(path).getroot()  # well-formed XML
+    check(root.tag == SVG_NS + "svg", f"root element {root.tag}")
+    panels = [g for g in root.iter(SVG_NS + "g") if g.get("class") == "panel"]
+    check([p.get("data-scheme") for p in panels] == schemes, f"panels {[p.get('data-scheme') for p in panels]}")
+    for panel, obj in zip(panels, exact_objs):
+        name = panel.get("data-scheme")
+        by_class = {}
+        for e in panel.iter():
+            for c in (e.get("class") or "").split():
+                by_class.setdefault(c, []).append(e)
+        curve = by_class.get("limit-curve", [])
+        polygon = by_class.get("control-polygon", [])
+        check(len(curve) == 1 and len(points_of(curve[0])) >= 200, f"{name}: limit curve")
+        check(len(polygon) == 1 and len(points_of(polygon[0])) == len(control), f"{name}: control polygon")
+        check(len(by_class.get("centroid", [])) == 1, f"{name}: centroid")
+        check(len(by_class.get("principal-axis", [])) == 2, f"{name}: principal axes")
+        check(len(by_class.get("inertia-ellipse", [])) == 1, f"{name}: ellipse")
+        captions = " ".join(t.text for t in by_class.get("caption", []))
+        check(name in captions and "area" in captions, f"{name}: caption {captions!r}")
+        if not polygon or not by_class.get("centroid") or len(by_class.get("principal-axis", [])) != 2:
+            continue
+        # The screen map from the first two control points, then the centroid and the major axis.
+        (x0, y0), (x1, y1) = points_of(polygon[0])[:2]
+        (u0, v0), (u1, v1) = control[:2]
+        scale = math.hypot(x1 - x0, y1 - y0) / math.hypot(u1 - u0, v1 - v0)
+        cx, cy = (float(F(c)) for c in obj["centroid"])
+        dot = by_class["centroid"][0]
+        px, py = x0 + (cx - u0) * scale, y0 - (cy - v0) * scale
+        check(abs(float(dot.get("cx")) - px) < 0.05 and abs(float(dot.get("cy")) - py) < 0.05,
+              f"{name}: centroid drawn at ({dot.get('cx')}, {dot.get('cy')}), want ({px:.2f}, {py:.2f})")
+        mu20, mu11, mu02 = (float(F(obj[k])) for k in ("mu20", "mu11", "mu02"))
+        angle = 0.5 * math.atan2(2 * mu11, mu20 - mu02)
+        major = by_class["principal-axis"][0]
+        check("major" in major.get("class"), f"{name}: the first axis is the major one")
+        dx = float(major.get("x2")) - float(major.get("x1"))
+        dy = -(float(major.get("y2")) - float(major.get("y1")))
+        drawn = math.atan2(dy, dx)
+        check(abs(math.sin(drawn - angle)) < 0.02, f"{name}: major axis at {drawn}, want {angle}")
+        area = float(F(obj["area"]))
+        lam1 = (mu20 + mu02) / 2 + math.hypot((mu20 - mu02) / 2, mu11)
+        rx = float(by_class["inertia-ellipse"][0].get("rx"))
+        check(abs(rx - 2 * math.sqrt(lam1 / area) * scale) < 0.05, f"{name}: ellipse semi-axis {rx}")
+
+
+def check_svg():
+    os.makedirs(WORK, exist_ok=True)
+    control = [(float(F(x)), float(F(y))) for x, y in (l.split() for l in WHALE.splitlines())]
+    exact_objs = run_json(["--exact"], WHALE)
+    path = os.path.join(WORK, "whale-all.svg")
+    code, out, err = run(["--exact", "--svg", path], WHALE)
+    check(code == 0 and err == "", f"--svg: exit {code}, {err!r}")
+    check("area" in out, "--svg still prints the table")
+    check_svg_file(path, SCHEMES, control, exact_objs)
+    for scheme in ("cubic-bspline", "six-point"):
+        path = os.path.join(WORK, f"whale-{scheme}.svg")
+        code, out, err = run(["--scheme", scheme, "--json", "--svg", path], WHALE)
+        check(code == 0, f"--svg {scheme}: exit {code}")
+        check_svg_file(path, [scheme], control, [o for o in exact_objs if o["scheme"] == scheme])
+    # A zero-area curve still gives a well-formed picture, without centroid.
+    path = os.path.join(WORK, "flat.svg")
+    code, out, err = run(["--svg", path], "0 0\n1 0\n3 0\n")
+    root = ET.parse(path).getroot()
+    check(not [e for e in root.iter() if e.get("class") == "centroid"], "flat curve: no centroid drawn")
+
+
+CHECKS = {"paper_values": check_paper_values, "json": check_json,
+          "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg}
+
+if __name__ == "__main__":
+    if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:
+        sys.exit(__doc__)
+    _, check_name, COMMAND, EXAMPLES, WORK = sys.argv
+    CHECKS[check_name]()
+    print(f"{check_name}: {len(failures)} failure(s)")
+    sys.exit(1 if failures else 0)
