@@ -101,8 +101,9 @@ int main(int argc, char** argv) {
             for (int d = 0; d <= scheme.max_degree; ++d) {
                 forms.push_back(generator::solve_degree(scheme, d));
                 const auto& f = forms.back();
-                std::printf("%-20s d=%d  unknowns %5zu  denominator %4zu digits  %8.3f s\n", scheme.stem.c_str(), d,
-                            f.unknowns, mpz_sizeinbase(f.moment_denominator.get_mpz_t(), 10), f.seconds);
+                std::printf("%-20s d=%d  unknowns %5zu  denominators: tensor %4zu digits, global form %4zu  %8.3f s\n",
+                            scheme.stem.c_str(), d, f.unknowns, mpz_sizeinbase(f.tensor.denominator.get_mpz_t(), 10),
+                            mpz_sizeinbase(f.moment_denominator.get_mpz_t(), 10), f.seconds);
                 std::fflush(stdout);
             }
         } catch (const generator::generation_error& e) {

@@ -1,11 +1,12 @@
-# Tests of the generated tables (issue: exact generator). They need GMP, not the library.
-find_library(SUBMOMENTS_TEST_GMP gmp REQUIRED)
-find_library(SUBMOMENTS_TEST_GMPXX gmpxx REQUIRED)
+# Tests of the generated tables: exact arithmetic on the data alone, with GMP.
+if(NOT TARGET submoments::rational)
+  message(FATAL_ERROR "the table tests need GMP with C++ support (Debian: libgmp-dev)")
+endif()
 
 add_executable(submoments-table-tests
   table_access.cpp paper_tensors.cpp table_invariance.cpp global_form.cpp)
 target_link_libraries(submoments-table-tests PRIVATE
-  submoments::submoments submoments_test_main ${SUBMOMENTS_TEST_GMPXX} ${SUBMOMENTS_TEST_GMP})
+  submoments::rational submoments_test_main)
 submoments_strict_warnings(submoments-table-tests)
 # Exact arithmetic on big tensors: keep it optimised in every build type.
 target_compile_options(submoments-table-tests PRIVATE -O2)
