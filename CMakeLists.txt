@@ -19,10 +19,13 @@ else()
   set(SUBMOMENTS_TOP_LEVEL OFF)
 endif()
 
-option(SUBMOMENTS_BUILD_TESTS "Build the test suite" ${SUBMOMENTS_TOP_LEVEL})
-option(SUBMOMENTS_BUILD_GENERATOR "Build the table generator (needs GMP)" ${SUBMOMENTS_TOP_LEVEL})
-option(SUBMOMENTS_BUILD_CLI "Build the submoments command" ${SUBMOMENTS_TOP_LEVEL})
-option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ${SUBMOMENTS_TOP_LEVEL})
+# Everything but the headers is for working on submoments itself; turn it all off with
+# -DSUBMOMENTS_DEVELOPER=OFF to just install the headers.
+option(SUBMOMENTS_DEVELOPER "Build the tests, the generator, the command and the benchmarks" ${SUBMOMENTS_TOP_LEVEL})
+option(SUBMOMENTS_BUILD_TESTS "Build the test suite (needs Catch2 2, GMP, Eigen)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_GENERATOR "Build the table generator (needs GMP)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(SUBMOMENTS_SANITIZE)

@@ -175,7 +175,9 @@ scheme_headers emit_headers(const scheme_spec& scheme, const std::vector<degree_
         for (std::size_t j = 0; j < scheme.mask.size(); ++j)
             out << (j ? ", " : "") << mpz_class(scheme.mask[j] * mask_denominator).get_str();
         out << "};\ninline constexpr std::int64_t mask_denominator = " << mask_denominator.get_str() << ";\n";
-        out << "inline constexpr char tension[] = \"" << scheme.tension << "\";  // empty: the scheme has none\n\n";
+        out << "inline constexpr char tension[] = \"" << scheme.tension << "\";"
+            << (scheme.tension.empty() ? "  // the scheme has no tension parameter" : "  // the tension parameter omega")
+            << "\n\n";
         write_terms_layout(out, terms, max_degree + 2);
         out << "inline constexpr double term_coefficients[term_count] = {";
         for (std::size_t i = 0; i < terms.offsets.size(); ++i) {

@@ -390,6 +390,20 @@ degree_forms solve_degree(const scheme_spec& scheme, int degree) {
     const int m = scheme.support();
     const reduced_index index(m, degree);
     const scaled_refinement r = scale_refinement(scheme.mask);
+    // The system is built and lifted in 64-bit integers: every entry of s^(d+2) E, summed over
+    // the (d+1)! orderings and both halves, times the number of unknowns, must stay below 2^62.
+    {
+        std::int64_t largest = 0;
+        for (const auto& s : r.s)
+            for (const auto& row : s)
+                for (std::int64_t v : row) largest = std::max(largest, v < 0 ? -v : v);
+        mpz_class bound = 2 * index.size();
+        for (int k = 1; k <= degree + 1; ++k) bound *= k;
+        for (int k = 0; k < degree + 2; ++k) bound *= std::max<std::int64_t>(largest, r.scale);
+        if (bound >= mpz_class(1) << 62)
+            throw generation_error(where(scheme, degree) + "the mask's weights, scaled to integers by their common denominator " +
+                                   std::to_string(r.scale) + ", are too large for the solver's 64-bit integer arithmetic");
+    }
     const auto rows = invariance_rows(index, r);
     mpz_class diagonal_z;
     mpz_ui_pow_ui(diagonal_z.get_mpz_t(), static_cast<unsigned long>(r.scale), static_cast<unsigned long>(degree + 2));

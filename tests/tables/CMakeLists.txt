@@ -21,14 +21,14 @@ if(TARGET submoments-generate)
       -DCHECKED_IN=${PROJECT_SOURCE_DIR}/include/submoments/tables
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
   set_tests_properties(tables.regenerated_equal_checked_in PROPERTIES
-    LABELS "no-sanitize;slow" TIMEOUT 600)
+    LABELS "no-sanitize;slow" TIMEOUT 120)  # the budget for regenerating every table
 
   # Masks that are not binary schemes the solver handles: a clear error, no table.
   function(submoments_rejects name mask message)
     add_test(NAME generator.rejects_${name}
       COMMAND ${CMAKE_COMMAND}
         -DGENERATOR=$<TARGET_FILE:submoments-generate>
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${name}
         -DMASK=${mask} -DEXPECTED=${message}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_rejection.cmake)
     set_tests_properties(generator.rejects_${name} PROPERTIES LABELS "no-sanitize")
@@ -41,4 +41,6 @@ if(TARGET submoments-generate)
   submoments_rejects(asymmetric_mask "1/8,3/4,7/8,1/4" "not symmetric")
   submoments_rejects(mask_too_short "1,1" "fewer than 3 weights")
   submoments_rejects(unexpected_nullspace_dimension "1,0,0,1" "nullspace of E - I")
+  submoments_rejects(weights_too_large_for_64_bits
+    "-1/1048576,0,524289/1048576,1,524289/1048576,0,-1/1048576" "too large for the solver's 64-bit")
 endif()

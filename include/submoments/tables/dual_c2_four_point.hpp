@@ -29,7 +29,7 @@ inline constexpr int term_width = max_degree + 2;
 // Subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.
 inline constexpr std::int64_t mask_numerators[support + 1] = {-5, -7, 35, 105, 105, 35, -7, -5};
 inline constexpr std::int64_t mask_denominator = 128;
-inline constexpr char tension[] = "1/128";  // empty: the scheme has none
+inline constexpr char tension[] = "1/128";  // the tension parameter omega
 
 inline constexpr std::size_t term_count = 4686;
 inline constexpr std::uint32_t term_begin[11] = {

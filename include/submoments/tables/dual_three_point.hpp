@@ -29,7 +29,7 @@ inline constexpr int term_width = max_degree + 2;
 // Subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.
 inline constexpr std::int64_t mask_numerators[support + 1] = {-3, 5, 30, 30, 5, -3};
 inline constexpr std::int64_t mask_denominator = 32;
-inline constexpr char tension[] = "1/32";  // empty: the scheme has none
+inline constexpr char tension[] = "1/32";  // the tension parameter omega
 
 inline constexpr std::size_t term_count = 1408;
 inline constexpr std::uint32_t term_begin[11] = {

@@ -29,7 +29,7 @@ inline constexpr int term_width = max_degree + 2;
 // Subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.
 inline constexpr std::int64_t mask_numerators[support + 1] = {1, 2, 1};
 inline constexpr std::int64_t mask_denominator = 2;
-inline constexpr char tension[] = "";  // empty: the scheme has none
+inline constexpr char tension[] = "";  // the scheme has no tension parameter
 
 inline constexpr std::size_t term_count = 64;
 inline constexpr std::uint32_t term_begin[11] = {
