@@ -20,8 +20,14 @@ if(TARGET submoments-generate)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated
       -DCHECKED_IN=${PROJECT_SOURCE_DIR}/include/submoments/tables
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
+  # Two minutes is the budget for regenerating every table; sanitizers slow the solver down.
+  if(SUBMOMENTS_SANITIZE)
+    set(_regeneration_budget 600)
+  else()
+    set(_regeneration_budget 120)
+  endif()
   set_tests_properties(tables.regenerated_equal_checked_in PROPERTIES
-    LABELS "no-sanitize;slow" TIMEOUT 120)  # the budget for regenerating every table
+    LABELS slow TIMEOUT ${_regeneration_budget})
 
   # Masks that are not binary schemes the solver handles: a clear error, no table.
   function(submoments_rejects name mask message)
@@ -31,7 +37,6 @@ if(TARGET submoments-generate)
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${name}
         -DMASK=${mask} -DEXPECTED=${message}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_rejection.cmake)
-    set_tests_properties(generator.rejects_${name} PROPERTIES LABELS "no-sanitize")
   endfunction()
   submoments_rejects(empty_mask "" "the mask is empty")
   submoments_rejects(empty_weight "1/2,,1/2" "malformed mask")
