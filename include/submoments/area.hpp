@@ -12,7 +12,7 @@ namespace submoments {
 /// polygon `points` (positive when counter-clockwise; weighted by the winding number).
 /// Points as for moments(). Status: no_points when empty, non_finite_input when a coordinate
 /// is NaN or infinite or the area overflows T. A zero area is a valid result here.
-template <class Scheme, class Points>
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto area(const Points& points) {
     const auto r = moments<Scheme, 0>(points);
     using T = std::remove_const_t<std::remove_reference_t<decltype(r(0, 0))>>;

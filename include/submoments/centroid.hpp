@@ -17,7 +17,7 @@ result<std::array<T, 2>> centroid_from(const local_moments<C, D>& local) {
     using R = result<std::array<T, 2>>;
     if (local.state != status::ok) return R(local.state);
     const C& a = local(0, 0);
-    if (a == 0) return R(status::zero_area);
+    if (local.degenerate()) return R(status::zero_area);
     const C cx = local.ref_x + local(1, 0) / a;
     const C cy = local.ref_y + local(0, 1) / a;
     std::array<T, 2> c{};
@@ -35,9 +35,12 @@ result<std::array<T, 2>> centroid_from(const local_moments<C, D>& local) {
 /// The same for either orientation; for a self-intersecting curve, the centroid of the
 /// winding-number-weighted region.
 /// Status: no_points when empty; non_finite_input when a coordinate is NaN or infinite or a
-/// moment overflows; zero_area when the signed area is exactly 0 (or so small that the
-/// centroid overflows), so that no division by zero happens.
-template <class Scheme, class Points>
+/// moment overflows; zero_area when the signed area is zero, so that no division by zero (nor
+/// by rounding noise) happens: exactly 0 for mpq_class; for float and double, |area| within
+/// the rounding bound of its own computation (a small multiple of eps times the sum of the
+/// magnitudes of the terms that make it up; collinear points, for instance), or so small that
+/// the centroid overflows.
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto centroid(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, 1>(points);
     using T = typename detail::point_access<Points>::value_type;

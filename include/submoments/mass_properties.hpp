@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Mass properties of the region enclosed by a subdivision curve, in the conventions of
-/// Box2D's b2MassData, plus the central second moments and the principal axes.
+/// Box2D v3's b2MassData (mass, center, rotational inertia about the center of mass; note
+/// that Box2D v2's b2MassData::I is about the body origin instead), plus the central second
+/// moments and the principal axes.
 
 #include <array>
 #include <cmath>
@@ -16,7 +18,9 @@ template <class T>
 struct mass_data {
     T mass{};                   ///< density * area
     std::array<T, 2> center{};  ///< the centroid
-    T rotational_inertia{};     ///< polar moment about the center: density * (mu20 + mu02)
+    /// Polar moment about the center of mass (not the origin): density * (mu20 + mu02), as
+    /// b2MassData::rotationalInertia in Box2D v3. Add mass * |center - o|^2 for a point o.
+    T rotational_inertia{};
     T mu20{};                   ///< ∫ (x - cx)^2 over the region (unit density)
     T mu11{};                   ///< ∫ (x - cx)(y - cy)
     T mu02{};                   ///< ∫ (y - cy)^2
@@ -33,8 +37,9 @@ template <class T, class C>
 result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& density) {
     using R = result<mass_data<T>>;
     if (local.state != status::ok) return R(local.state);
+    if (!evaluator<T>::finite(density)) return R(status::non_finite_input);
     C a = local(0, 0);
-    if (a == 0) return R(status::zero_area);
+    if (local.degenerate()) return R(status::zero_area);
     // Central moments straight from the local frame (no shift to the origin and back).
     const C cx = local(1, 0) / a;
     const C cy = local(0, 1) / a;
@@ -84,11 +89,18 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
 /// signed area is negative; for a figure eight that is the difference of the lobes, which
 /// need not be a physical body (the inertia can even be negative).
 ///
-/// Status: no_points when empty; non_finite_input when a coordinate is NaN or infinite or a
-/// result overflows T; zero_area when the signed area is exactly 0 (or so small that the
-/// center overflows). Floating point: central moments are formed about a reference point near
-/// the curve, so far-translated curves keep their precision.
-template <class Scheme, class Points>
+/// Density: any finite value. mass and rotational_inertia are proportional to it; center,
+/// mu20, mu11, mu02 and the principal axes are those of unit density and do not depend on it.
+/// A negative density is not rejected: it gives negative mass and inertia (a hole to subtract
+/// from a compound body); zero gives zero mass and inertia.
+///
+/// Status: no_points when empty; non_finite_input when a coordinate or the density is NaN or
+/// infinite, or a result overflows T; zero_area when the signed area is zero (exactly, for
+/// mpq_class; within the rounding bound of its computation for float and double, e.g. for
+/// collinear control points), or so small that the center overflows. Floating point: central
+/// moments are formed about a reference point near the curve, so far-translated curves keep
+/// their precision.
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto mass_properties(const Points& points, const detail::coordinate_t<Points>& density = 1) {
     const auto local = detail::evaluate_local<Scheme, 2>(points);
     using T = typename detail::point_access<Points>::value_type;

@@ -91,14 +91,16 @@ moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
 ///   y (b2Vec2, glm::dvec2) or with accessors x() and y() (Eigen::Vector2d); or, with eigen.hpp,
 ///   a 2xN Eigen matrix or map. The curve is closed and indices wrap, so any number n >= 1 of
 ///   points is valid, repeated points too. T is float, double, long double or (with
-///   rational.hpp) mpq_class; the moments have type T.
+///   rational.hpp) mpq_class; the moments have type T. long double is accepted and computed
+///   in long double, but the tables' coefficients are doubles, so its results are only as
+///   accurate as double's (relative error about 1e-16, not 1e-19); use mpq_class for more.
 /// @return the moments and a status: no_points when the range is empty, non_finite_input when
 ///   a coordinate is NaN or infinite or a moment overflows T; otherwise ok. No heap allocation
 ///   for floating-point T.
 ///
 /// Floating point: the moments are computed about the mean of the control points and shifted
 /// back with the binomial formula, so that a curve far from the origin keeps its precision.
-template <class Scheme, int D, class Points>
+template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto moments(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, D>(points);
     using T = typename detail::point_access<Points>::value_type;

@@ -10,9 +10,17 @@ namespace submoments {
 enum class status {
     ok,                ///< The value is valid.
     no_points,         ///< The point range is empty (n == 0).
-    non_finite_input,  ///< A coordinate is NaN or infinite, or a moment overflowed the coordinate type.
-    zero_area,         ///< centroid or mass_properties: the signed area is exactly zero (or so small
-                       ///< that the centroid overflows), so there is no center to report.
+    /// A coordinate is NaN or infinite (or a density is), or a result does not fit the
+    /// coordinate type: a moment or derived value overflowed to infinity although every input
+    /// was finite (e.g. float coordinates of size 1e20, whose area exceeds the range of float,
+    /// or double coordinates of size 1e80, whose second moments do).
+    /// Either way the input cannot be evaluated in T; convert to double or mpq_class.
+    non_finite_input,
+    /// centroid, central_moments or mass_properties: there is no area to divide by. Exactly zero
+    /// for mpq_class; for float and double, |area| at or below the rounding bound of its own
+    /// computation (collinear or coincident control points, for instance), or so small that
+    /// the centroid overflows. The value is never a centroid made of rounding noise.
+    zero_area,
 };
 
 /// A short English sentence that says what `s` means.
@@ -40,9 +48,11 @@ public:
     submoments::status status() const { return status_; }
 
     const V& value() const& { return value_; }
-    V&& value() && { return std::move(value_); }
+    /// By value from a temporary, so that `for (auto c : *centroid(p))` does not dangle.
+    V value() && { return std::move(value_); }
     const V& operator*() const& { return value_; }
-    V&& operator*() && { return std::move(value_); }
+    /// By value from a temporary, as value() &&.
+    V operator*() && { return std::move(value_); }
     const V* operator->() const { return &value_; }
 
 private:

@@ -24,7 +24,7 @@ namespace submoments {
 /// dual_c2_four_point Q[2k] and Q[2k+1] are the two new points between P[k] and P[k+1] (nearer
 /// to P[k] first); for the cubic B-spline Q[2k] is the new vertex point of P[k] and Q[2k+1] the
 /// midpoint of edge (P[k], P[k+1]).
-template <class Scheme, class Points>
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto subdivide(const Points& points) {
     detail::check_point_range<Points>();
     using access = detail::point_access<Points>;

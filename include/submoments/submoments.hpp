@@ -11,6 +11,7 @@
 ///     else   report(submoments::describe(m.status()));
 
 #include "area.hpp"
+#include "central_moments.hpp"
 #include "centroid.hpp"
 #include "mass_properties.hpp"
 #include "moments.hpp"

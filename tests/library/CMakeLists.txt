@@ -8,6 +8,7 @@ set(_library_tests
   moments.cpp
   area.cpp
   centroid.cpp
+  central_moments.cpp
   mass_properties.cpp
   subdivide.cpp)
 if(TARGET submoments::rational)
@@ -51,7 +52,10 @@ add_test(NAME "package: install into a prefix"
   COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
 set_tests_properties("package: install into a prefix" PROPERTIES FIXTURES_SETUP submoments_package)
 
-set(_consumers consumer two_units)
+set(_consumers consumer)
+if(TARGET submoments::rational)
+  list(APPEND _consumers two_units)
+endif()
 if(TARGET submoments::rational AND TARGET submoments::eigen)
   list(APPEND _consumers components)
 endif()

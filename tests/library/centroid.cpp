@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "allocations.hpp"
 #include "curves.hpp"
 #include "support/fp_traps.hpp"
 
@@ -54,6 +55,38 @@ TEST_CASE("centroid: zero area is reported, not divided by") {
     CHECK(sm::centroid<sm::chaikin>(bad).status() == sm::status::non_finite_input);
 }
 
+TEST_CASE("centroid: collinear points off the axes are zero_area, a thin sliver is not") {
+    std::mt19937_64 rng(33);
+    std::uniform_int_distribution<int> tenths(-30, 30);
+    std::vector<test::point> many;  // 60 decimal points on y = 3x in random order
+    for (int i = 0; i < 60; ++i) {
+        const double t = tenths(rng) / 10.0;
+        many.push_back({t, 3 * t});
+    }
+    const auto thin = test::sliver(1e-7);
+    const auto thick_enough_for_float = test::sliver(1e-3);
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        CHECK(sm::centroid<scheme>(test::slanted_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::centroid<scheme>(test::far_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::centroid<scheme>(many).status() == sm::status::zero_area);
+        std::vector<std::array<float, 2>> f;
+        for (const auto& v : test::slanted_collinear()) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+        CHECK(sm::centroid<scheme>(f).status() == sm::status::zero_area);
+
+        const auto c = sm::centroid<scheme>(thin);
+        REQUIRE(c);
+        CHECK((*c)[0] == Approx(1.0 / 3).margin(1e-6));
+        CHECK((*c)[1] == Approx((3.0 + 1e-7) / 3).margin(1e-6));
+        std::vector<std::array<float, 2>> g;
+        for (const auto& v : thick_enough_for_float) g.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+        const auto cf = sm::centroid<scheme>(g);
+        REQUIRE(cf);
+        CHECK((*cf)[0] == Approx(1.0 / 3).margin(1e-4));
+        CHECK((*cf)[1] == Approx((3.0 + 1e-3) / 3).margin(1e-4));
+    });
+}
+
 TEST_CASE("centroid: follows a translation of the control points") {
     std::mt19937_64 rng(32);
     const auto p = test::random_star(rng, 21);
@@ -66,4 +99,21 @@ TEST_CASE("centroid: follows a translation of the control points") {
         CHECK((*far)[0] - 1e6 == Approx((*c)[0]).margin(1e-9));
         CHECK((*far)[1] + 3e6 == Approx((*c)[1]).margin(1e-9));
     });
+}
+
+TEST_CASE("centroid: no heap allocation for float and double") {
+    std::mt19937_64 rng(34);
+    const auto p = test::translated(test::random_star(rng, 40), 1e3, -2e3);
+    std::vector<std::array<float, 2>> f;
+    for (const auto& v : p) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+    double sink = 0;
+    const std::size_t before = test::allocation_count();
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        sink += (*sm::centroid<scheme>(p))[0];
+        sink += static_cast<double>((*sm::centroid<scheme>(f))[1]);
+    });
+    const std::size_t after = test::allocation_count();
+    CHECK(after == before);
+    CHECK(sink != 0);
 }

@@ -45,6 +45,22 @@ std::vector<P> reversed(const std::vector<P>& p) {
     return std::vector<P>(p.rbegin(), p.rend());
 }
 
+/// Control points on the slanted line y = 3x, out of order so that the curve runs back and
+/// forth: the enclosed area is zero. Written as decimals, so the doubles are collinear only up
+/// to their own rounding.
+inline std::vector<point> slanted_collinear() { return {{0, 0}, {0.1, 0.3}, {0.7, 2.1}, {0.3, 0.9}}; }
+
+/// Exactly collinear doubles far from the origin: (1e8, -2e8) + t (1, -1.25), dyadic t.
+inline std::vector<point> far_collinear() {
+    std::vector<point> p;
+    for (double t : {0.0, 0.5, 2.25, 1.0, 3.5, 0.75, 3.0}) p.push_back({1e8 + t, -2e8 - 1.25 * t});
+    return p;
+}
+
+/// A thin triangle along y = 3x, its third vertex `thickness` above the line. Every scheme is
+/// affinely invariant and symmetric, so the centroid is the mean of the three vertices.
+inline std::vector<point> sliver(double thickness) { return {{0, 0}, {0.7, 2.1}, {0.3, 0.9 + thickness}}; }
+
 /// The largest distance between two points.
 inline double diameter(const std::vector<point>& p) {
     double d = 0;
@@ -87,6 +103,29 @@ inline std::vector<qpoint> random_rational_polygon(std::mt19937_64& rng, std::si
             c = mpq_class(numerator(rng), denominator(rng));
             c.canonicalize();
         }
+    }
+    return p;
+}
+
+/// A polygon around the origin whose 2n coordinates have 2n distinct prime denominators (the
+/// primes from `first_prime` on, in order): their common denominator has thousands of digits.
+inline std::vector<qpoint> prime_denominator_polygon(std::size_t n, long first_prime = 101) {
+    std::vector<long> primes;
+    for (long k = first_prime; primes.size() < 2 * n; ++k) {
+        bool prime = k > 1;
+        for (long d = 2; d * d <= k && prime; ++d) prime = k % d != 0;
+        if (prime) primes.push_back(k);
+    }
+    std::vector<qpoint> p(n);
+    const double step = 2 * std::acos(-1.0) / static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const long dx = primes[2 * k];
+        const long dy = primes[2 * k + 1];
+        const double angle = step * static_cast<double>(k);
+        p[k] = {mpq_class(std::lround(std::cos(angle) * static_cast<double>(dx) * 7), dx),
+                mpq_class(std::lround(std::sin(angle) * static_cast<double>(dy) * 7), dy)};
+        p[k][0].canonicalize();
+        p[k][1].canonicalize();
     }
     return p;
 }

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "allocations.hpp"
 #include "curves.hpp"
 #include "support/fp_traps.hpp"
 
@@ -112,4 +113,65 @@ TEST_CASE("mass_properties: status of empty, non-finite and zero-area input") {
     const submoments_test::fp_traps_off traps_off;
     const float xy[] = {0, 0, 1, 0, 1, HUGE_VALF};
     CHECK(sm::mass_properties<sm::four_point>(xy, 3).status() == sm::status::non_finite_input);
+}
+
+TEST_CASE("mass_properties: collinear points off the axes are zero_area, a thin sliver is not") {
+    const auto thin = test::sliver(1e-7);
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        CHECK(sm::mass_properties<scheme>(test::slanted_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::mass_properties<scheme>(test::far_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::mass_properties<scheme>(test::reversed(test::slanted_collinear())).status() == sm::status::zero_area);
+        const auto m = sm::mass_properties<scheme>(thin);
+        REQUIRE(m);
+        CHECK(m->mass > 0);
+        CHECK(m->rotational_inertia > 0);
+        CHECK(m->center[0] == Approx(1.0 / 3).margin(1e-6));  // the mean of the vertices
+        CHECK(m->center[1] == Approx((3.0 + 1e-7) / 3).margin(1e-6));
+        // Along the line y = 3x: the angle of the major axis is atan(3).
+        CHECK(m->principal_angle == Approx(std::atan(3.0)).epsilon(1e-6));
+    });
+}
+
+TEST_CASE("mass_properties: density: NaN and infinity are rejected, negative scales mass and inertia") {
+    const auto p = rectangle(4, 2, 0.3, 1, 1);
+    const auto unit = sm::mass_properties<sm::cubic_bspline>(p);
+    REQUIRE(unit);
+    {
+        const submoments_test::fp_traps_off traps_off;
+        for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+            CHECK(sm::mass_properties<sm::cubic_bspline>(p, bad).status() == sm::status::non_finite_input);
+        }
+        CHECK(sm::mass_properties<sm::cubic_bspline>(std::vector<std::array<float, 2>>{{0, 0}, {1, 0}, {0, 1}},
+                                                     std::nanf(""))
+                  .status() == sm::status::non_finite_input);
+    }
+    const auto negative = sm::mass_properties<sm::cubic_bspline>(p, -2.0);
+    REQUIRE(negative);
+    CHECK(negative->mass == -2 * unit->mass);
+    CHECK(negative->rotational_inertia == -2 * unit->rotational_inertia);
+    CHECK(negative->center == unit->center);
+    CHECK(negative->mu20 == unit->mu20);
+    CHECK(negative->principal_moments == unit->principal_moments);
+    const auto zero = sm::mass_properties<sm::cubic_bspline>(p, 0.0);
+    REQUIRE(zero);
+    CHECK(zero->mass == 0);
+    CHECK(zero->center == unit->center);
+}
+
+TEST_CASE("mass_properties: no heap allocation for float and double") {
+    std::mt19937_64 rng(43);
+    const auto p = test::translated(test::random_star(rng, 40), 1e3, -2e3);
+    std::vector<std::array<float, 2>> f;
+    for (const auto& v : p) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
+    double sink = 0;
+    const std::size_t before = test::allocation_count();
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        sink += sm::mass_properties<scheme>(p, 2.0)->rotational_inertia;
+        sink += static_cast<double>(sm::mass_properties<scheme>(f, 2.0f)->principal_angle);
+    });
+    const std::size_t after = test::allocation_count();
+    CHECK(after == before);
+    CHECK(sink != 0);
 }

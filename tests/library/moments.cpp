@@ -11,10 +11,15 @@
 #include <random>
 #include <vector>
 
+#include "allocations.hpp"
 #include "curves.hpp"
 #include "support/fp_traps.hpp"
 
 #if SUBMOMENTS_TEST_RATIONAL
+#include <submoments/area.hpp>
+#include <submoments/central_moments.hpp>
+#include <submoments/centroid.hpp>
+#include <submoments/mass_properties.hpp>
 #include <submoments/rational.hpp>
 #endif
 
@@ -45,6 +50,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+std::size_t test::allocation_count() { return allocations; }
 
 namespace {
 
@@ -193,11 +199,28 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         REQUIRE(m1);
         for (int d = 0; d <= 2; ++d)
             for (int q = 0; q <= d; ++q) CHECK(m1(d - q, q) == 0);
-        // Two points: there and back, no area.
+        // Two points: there and back along a segment, so every moment is exactly 0 (the region
+        // is empty); the computed ones are rounding noise of the size of the terms, at most
+        // about eps * |coordinates|^(d + 2).
         const std::vector<test::point> two = {{1, 2}, {3, 5}};
-        const auto m2 = sm::moments<scheme, 2>(two);
+        const auto m2 = sm::moments<scheme, scheme::max_degree>(two);
         REQUIRE(m2);
-        CHECK(std::fabs(m2(0, 0)) <= 1e-15);
+        double scale = 25;  // 5^2
+        for (int d = 0; d <= scheme::max_degree; ++d, scale *= 5) {
+            for (int q = 0; q <= d; ++q) {
+                CAPTURE(d, q);
+                CHECK(std::fabs(m2(d - q, q)) <= 1e-14 * scale);
+            }
+        }
+        const std::vector<std::array<float, 2>> two_f = {{1, 2}, {3, 5}};
+        const auto f2 = sm::moments<scheme, 2>(two_f);
+        REQUIRE(f2);
+        CHECK(std::fabs(f2(2, 0)) <= 1e-14f * 625);
+#if SUBMOMENTS_TEST_RATIONAL
+        const auto e2 = sm::moments<scheme, scheme::max_degree>(test::to_rational(two));
+        for (int d = 0; d <= scheme::max_degree; ++d)
+            for (int q = 0; q <= d; ++q) CHECK(e2(d - q, q) == 0);
+#endif
         // n < m: the doubled sequence is the same curve run twice.
         for (std::size_t n : {3u, 4u}) {
             const auto p = test::random_star(rng, n);
@@ -248,10 +271,26 @@ namespace {
 
 // Worst errors of one scheme and precision over all trials.
 struct worst {
-    double area = 0;      // relative
-    double centroid = 0;  // |error| / diameter, the rounding of the centroid's own coordinates taken off
-    double central = 0;   // max |error of mu20, mu11, mu02| / max(|mu20|, |mu02|)
+    double area = 0;      // relative, of moments(), area(), mass_properties(), central_moments()
+    double centroid = 0;  // (|error| - |round_T(exact) - exact|) / diameter, of centroid(),
+                          // mass_properties() and central_moments()
+    double central = 0;   // max |error of mu20, mu11, mu02| / max(|mu20|, |mu02|), both functions
+    double raw = 0;       // max |error of M_pq| / (|M_00| R^(p+q)), R = |centroid| + diameter
 };
+
+// A lower bound of the diameter for long curves (the largest extent along x or y), exact below.
+double size_of(const std::vector<test::point>& curve) {
+    if (curve.size() <= 1000) return test::diameter(curve);
+    double lo[2] = {curve[0][0], curve[0][1]};
+    double hi[2] = {lo[0], lo[1]};
+    for (const auto& v : curve) {
+        for (int i = 0; i < 2; ++i) {
+            lo[i] = std::min(lo[i], v[static_cast<std::size_t>(i)]);
+            hi[i] = std::max(hi[i], v[static_cast<std::size_t>(i)]);
+        }
+    }
+    return std::max(hi[0] - lo[0], hi[1] - lo[1]);
+}
 
 template <class Scheme, class T>
 void measure(const std::vector<test::point>& curve, double dx, double dy, worst& w) {
@@ -262,36 +301,61 @@ void measure(const std::vector<test::point>& curve, double dx, double dy, worst&
         q[i] = {mpq_class(static_cast<double>(p[i][0])), mpq_class(static_cast<double>(p[i][1]))};
     }
     const auto e = sm::moments<Scheme, 2>(q);
+    const auto raw = sm::moments<Scheme, 2>(p);
+    const auto area = sm::area<Scheme>(p);
+    const auto centroid = sm::centroid<Scheme>(p);
     const auto m = sm::mass_properties<Scheme>(p);
+    const auto c = sm::central_moments<Scheme, 2>(p);
+    REQUIRE(raw);
+    REQUIRE(area);
+    REQUIRE(centroid);
     REQUIRE(m);
+    REQUIRE(c);
     const mpq_class a = e(0, 0);
-    const mpq_class cx = e(1, 0) / a;
-    const mpq_class cy = e(0, 1) / a;
-    const mpq_class mu[3] = {e(2, 0) - cx * e(1, 0), e(1, 1) - cx * e(0, 1), e(0, 2) - cy * e(0, 1)};
-    const double diameter = test::diameter(curve);
+    const mpq_class exact_center[2] = {e(1, 0) / a, e(0, 1) / a};
+    const mpq_class mu[3] = {e(2, 0) - exact_center[0] * e(1, 0), e(1, 1) - exact_center[0] * e(0, 1),
+                             e(0, 2) - exact_center[1] * e(0, 1)};
+    const double diameter = size_of(curve);
 
     const auto error = [](T got, const mpq_class& exact) {
         return std::fabs(mpq_class(mpq_class(static_cast<double>(got)) - exact).get_d());
     };
-    w.area = std::max(w.area, error(m->mass, a) / std::fabs(a.get_d()));
-    // The centroid may be off by the rounding of its own coordinates, plus the bound.
-    const double ulp_x = std::fabs(cx.get_d()) * std::numeric_limits<T>::epsilon();
-    const double ulp_y = std::fabs(cy.get_d()) * std::numeric_limits<T>::epsilon();
-    const double ex = std::max(0.0, error(m->center[0], cx) - ulp_x);
-    const double ey = std::max(0.0, error(m->center[1], cy) - ulp_y);
-    w.centroid = std::max(w.centroid, std::max(ex, ey) / diameter);
-    const T got[3] = {m->mu20, m->mu11, m->mu02};
+    const double abs_area = std::fabs(a.get_d());
+    for (T got : {raw(0, 0), *area, m->mass, c->area}) w.area = std::max(w.area, error(got, a) / abs_area);
+
+    // The centroid may be off by the rounding of the exact centroid to T, plus the bound.
+    for (int i = 0; i < 2; ++i) {
+        const T rounded = static_cast<T>(exact_center[i].get_d());  // double first: exact enough
+        const double own = error(rounded, exact_center[i]);
+        const std::size_t k = static_cast<std::size_t>(i);
+        for (T got : {(*centroid)[k], m->center[k], c->centroid[k]}) {
+            w.centroid = std::max(w.centroid, std::max(0.0, error(got, exact_center[i]) - own) / diameter);
+        }
+    }
+    const T got[2][3] = {{m->mu20, m->mu11, m->mu02}, {(*c)(2, 0), (*c)(1, 1), (*c)(0, 2)}};
     const double scale = std::max(std::fabs(mu[0].get_d()), std::fabs(mu[2].get_d()));
-    for (int i = 0; i < 3; ++i) w.central = std::max(w.central, error(got[i], mu[i]) / scale);
+    for (const auto& g : got)
+        for (int i = 0; i < 3; ++i) w.central = std::max(w.central, error(g[i], mu[i]) / scale);
+
+    const double r = std::max(std::fabs(exact_center[0].get_d()), std::fabs(exact_center[1].get_d())) + diameter;
+    double power = 1;
+    for (int d = 0; d <= 2; ++d, power *= r) {
+        for (int j = 0; j <= d; ++j) w.raw = std::max(w.raw, error(raw(d - j, j), e(d - j, j)) / (abs_area * power));
+    }
+}
+
+void print_row(const char* name, const worst& d, const worst& f) {
+    std::printf("%-20s %-10.2e%-10.2e%-10.2e%-10.2e %-10.2e%-10.2e%-10.2e%-10.2e\n", name, d.area, d.centroid, d.central,
+                d.raw, f.area, f.centroid, f.central, f.raw);
 }
 
 }  // namespace
 
 TEST_CASE("moments: double and float match the exact moments on random and far-translated curves") {
     std::printf("Worst errors against the exact moments of the same inputs (random curves):\n"
-                "%-20s %-36s %-36s\n%-20s %-12s%-12s%-12s %-12s%-12s%-12s\n",
+                "%-20s %-40s %-40s\n%-20s %-10s%-10s%-10s%-10s %-10s%-10s%-10s%-10s\n",
                 "", "double, offsets up to 1e8", "float, offsets up to 1e3 diameters", "scheme", "area",
-                "centroid", "central", "area", "centroid", "central");
+                "centroid", "central", "raw", "area", "centroid", "central", "raw");
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         std::mt19937_64 rng(16);
@@ -312,14 +376,34 @@ TEST_CASE("moments: double and float match the exact moments on random and far-t
                 }
             }
         }
-        std::printf("%-20s %-12.2e%-12.2e%-12.2e %-12.2e%-12.2e%-12.2e\n", std::string(scheme::name).c_str(),
-                    wd.area, wd.centroid, wd.central, wf.area, wf.centroid, wf.central);
+        print_row(std::string(scheme::name).c_str(), wd, wf);
         CHECK(wd.area <= 1e-12);
         CHECK(wd.centroid <= 1e-12);
         CHECK(wd.central <= 1e-12);
+        CHECK(wd.raw <= 1e-12);
         CHECK(wf.area <= 1e-4);
         CHECK(wf.centroid <= 1e-4);
         CHECK(wf.central <= 1e-4);
+        CHECK(wf.raw <= 1e-4);
+    });
+}
+
+TEST_CASE("moments: double matches the exact moments for many points far from the origin") {
+    std::printf("Many points, double, offset 1e8:\n");
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        std::mt19937_64 rng(17);
+        worst w;
+        for (std::size_t n : {4096u}) {
+            const auto curve = test::random_star(rng, n);
+            measure<scheme, double>(curve, 0.6e8, -0.8e8, w);
+        }
+        std::printf("%-20s %-10.2e%-10.2e%-10.2e%-10.2e\n", std::string(scheme::name).c_str(), w.area, w.centroid,
+                    w.central, w.raw);
+        CHECK(w.area <= 1e-12);
+        CHECK(w.centroid <= 1e-12);
+        CHECK(w.central <= 1e-12);
+        CHECK(w.raw <= 1e-12);
     });
 }
 

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -266,4 +268,95 @@ TEST_CASE("rational: n = 1, n = 2 and n < m") {
             for (int k = 0; k <= d; ++k) CHECK(b(d - k, k) == 2 * a(d - k, k));
     });
     CHECK(sm::moments<sm::chaikin, 1>(std::vector<qpoint>{}).status() == sm::status::no_points);
+}
+
+TEST_CASE("rational: mass_properties of huge and tiny exact coordinates") {
+    // A 3s x s rectangle rotated by (cos, sin) = (3/5, 4/5), exact for any rational s:
+    // mass 3 s^2, principal moments 27 s^4 / 12 and 3 s^4 / 12, angle atan2(4, 3).
+    mpz_class ten_200;
+    mpz_ui_pow_ui(ten_200.get_mpz_t(), 10, 200);
+    for (const mpq_class& s : {mpq_class(ten_200), mpq_class(mpz_class(1), ten_200), mpq_class(1)}) {
+        const mpq_class c = frac(3, 5);
+        const mpq_class n = frac(4, 5);
+        std::vector<qpoint> rect;
+        for (const auto& v : std::vector<std::array<mpq_class, 2>>{{0, 0}, {3 * s, 0}, {3 * s, s}, {0, s}})
+            rect.push_back({c * v[0] - n * v[1], n * v[0] + c * v[1]});
+        const auto m = sm::mass_properties<sm::linear>(rect);
+        REQUIRE(m);
+        const mpq_class s4 = s * s * s * s;
+        CHECK(m->mass == 3 * s * s);
+        CHECK(m->mu20 + m->mu02 == 30 * s4 / 12);
+        const mpq_class major = m->principal_moments[0] / (27 * s4 / 12) - 1;
+        const mpq_class minor = m->principal_moments[1] / (3 * s4 / 12) - 1;
+        CHECK(std::fabs(major.get_d()) <= 1e-15);
+        CHECK(std::fabs(minor.get_d()) <= 1e-14);
+        CHECK(m->principal_angle.get_d() == Approx(std::atan2(4.0, 3.0)).epsilon(1e-15));
+    }
+    // Every scheme: scaling the whale by s scales the principal moments by s^4.
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        const auto unit = sm::mass_properties<scheme>(whale);
+        REQUIRE(unit);
+        for (const mpq_class& s : {mpq_class(ten_200), mpq_class(mpz_class(1), ten_200)}) {
+            std::vector<qpoint> scaled;
+            for (const auto& v : whale) scaled.push_back({s * v[0], s * v[1]});
+            const auto m = sm::mass_properties<scheme>(scaled);
+            REQUIRE(m);
+            const mpq_class s4 = s * s * s * s;
+            CHECK(m->mu20 == s4 * unit->mu20);
+            for (int i = 0; i < 2; ++i) {
+                const mpq_class ratio = m->principal_moments[i] / (s4 * unit->principal_moments[i]) - 1;
+                CHECK(std::fabs(ratio.get_d()) <= 1e-14);
+            }
+            CHECK(m->principal_angle.get_d() == Approx(unit->principal_angle.get_d()).epsilon(1e-14));
+        }
+    });
+}
+
+TEST_CASE("rational: central_moments and the other functions take (pointer, int) too") {
+    std::vector<mpq_class> xy;
+    for (const auto& v : whale) xy.insert(xy.end(), {v[0], v[1]});
+    const int n = static_cast<int>(whale.size());
+    CHECK(*sm::area<sm::linear>(xy.data(), n) == frac(5, 4));
+    CHECK((*sm::centroid<sm::linear>(xy.data(), n))[0] == frac(17, 15));
+    CHECK(sm::mass_properties<sm::linear>(xy.data(), n)->mu20 == frac(167, 360));
+    CHECK((*sm::central_moments<sm::linear, 2>(xy.data(), n))(0, 2) == frac(131, 1920));
+}
+
+TEST_CASE("rational: many distinct prime denominators, exact and fast") {
+    // The B-spline schemes against direct integration of their segments.
+    const auto check = [&](auto tag, int m) {
+        using scheme = decltype(tag);
+        for (std::size_t n : {2u, 3u, 40u}) {
+            const auto p = test::prime_denominator_polygon(n);
+            const auto segments = test::bspline_segments(p, m);
+            const auto moments = sm::moments<scheme, 3>(p);
+            REQUIRE(moments);
+            INFO(scheme::name << ", n = " << n);
+            for (int d = 0; d <= 3; ++d)
+                for (int k = 0; k <= d; ++k) CHECK(moments(d - k, k) == test::segment_moment(segments, d - k, k));
+        }
+    };
+    check(sm::linear{}, 2);
+    check(sm::chaikin{}, 3);
+    check(sm::cubic_bspline{}, 4);
+    // Every scheme: invariance under subdivision, which keeps the denominators distinct.
+    sm::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        constexpr int D = scheme::max_degree;
+        const auto p = test::prime_denominator_polygon(12, 211);
+        const auto a = sm::moments<scheme, D>(p);
+        const auto b = sm::moments<scheme, D>(sm::subdivide<scheme>(p));
+        for (int d = 0; d <= D; ++d)
+            for (int k = 0; k <= d; ++k) CHECK(b(d - k, k) == a(d - k, k));
+    });
+    // n = 800 used to take seconds (every product of numbers over one common denominator of
+    // about 20000 bits); now tens of milliseconds.
+    const auto big = test::prime_denominator_polygon(800);
+    const auto start = std::chrono::steady_clock::now();
+    const auto m = sm::moments<sm::cubic_bspline, 2>(big);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    REQUIRE(m);
+    CHECK(seconds < 2.0);
+    CHECK(m(0, 0) == test::segment_moment(test::bspline_segments(big, 4), 0, 0));
 }

@@ -2,8 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 using submoments::result;
 using submoments::status;
@@ -38,4 +41,28 @@ TEST_CASE("status: result holds a value or says why it has none") {
     const result<pair> p(pair{3, 4});
     CHECK(p->a == 3);
     CHECK(p->b == 4);
+}
+
+namespace {
+result<std::array<double, 2>> make_pair_result() { return result<std::array<double, 2>>(std::array<double, 2>{1.5, -2.5}); }
+}  // namespace
+
+TEST_CASE("status: value and operator* of a temporary result return the value, not a reference") {
+    // A reference into the temporary would dangle in a range-for over *f(): the temporary
+    // result dies before the loop body runs (AddressSanitizer reports the read).
+    using V = std::array<double, 2>;
+    static_assert(std::is_same_v<decltype(*make_pair_result()), V>, "operator* && returns by value");
+    static_assert(std::is_same_v<decltype(make_pair_result().value()), V>, "value() && returns by value");
+    static_assert(std::is_same_v<decltype(*std::declval<const result<V>&>()), const V&>, "operator* const& by reference");
+    double sum = 0;
+    int count = 0;
+    for (double c : *make_pair_result()) {
+        sum += c;
+        ++count;
+    }
+    for (double c : make_pair_result().value()) sum += c;
+    CHECK(count == 2);
+    CHECK(sum == -2.0);
+    const V moved = *make_pair_result();
+    CHECK(moved[0] == 1.5);
 }

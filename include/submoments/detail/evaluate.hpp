@@ -27,8 +27,13 @@ struct local_moments {
     C ref_x = 0;
     C ref_y = 0;
     C m[moment_count(D)] = {};
+    /// |M_{0,0}| at or below this is indistinguishable from zero: 0 for exact arithmetic, the
+    /// rounding bound of the evaluation for floating point.
+    C area_tolerance = 0;
 
     const C& operator()(int p, int q) const { return m[moment_index(p, q)]; }
+    /// True when there is no area to divide by (no centroid, no central moments).
+    bool degenerate() const { return !(m[0] > area_tolerance || m[0] < -area_tolerance); }
 };
 
 /// How coordinates of type T are evaluated; the primary template rejects T.
@@ -38,7 +43,8 @@ struct evaluator {
 };
 
 /// float, double, long double. Float is computed in double: the tables' coefficients are
-/// doubles, and the error then stays at the rounding of the results.
+/// doubles, and the error then stays at the rounding of the results. long double is computed
+/// in long double with those double coefficients, so it is only double-accurate.
 template <class T>
 struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
     static constexpr bool supported = true;
@@ -79,11 +85,30 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         const auto shifted = [&](std::size_t i) {
             return std::array<compute, 2>{compute(points.x(i)) - rx, compute(points.y(i)) - ry};
         };
-        contract<double_table<Scheme>, D>(shifted, n, r.m);
+        compute magnitude = 0;
+        contract<double_table<Scheme>, D>(shifted, n, r.m, magnitude);
         for (const compute& v : r.m) {
             if (!std::isfinite(v)) r.state = status::non_finite_input;
         }
+        r.area_tolerance = area_tolerance<Scheme>(magnitude);
         return r;
+    }
+
+    /// The rounding bound of a computed M_{0,0} whose products have magnitudes summing to
+    /// `magnitude`: each facet sums t products of a coefficient and two coordinates in plain
+    /// arithmetic (at most t + 1 roundings of the magnitudes), the shifted coordinates carry one
+    /// rounding each (2), the coefficients one rounding of double (1), the compensated sum over
+    /// facets about one of the total; so (t + 4) eps of compute, plus the double coefficients.
+    /// Twice eps of T on top: coordinates of collinear points written as decimals are collinear
+    /// only up to their own rounding to T, which moves the exact area by about that much.
+    template <class Scheme>
+    static compute area_tolerance(compute magnitude) {
+        using table = double_table<Scheme>;
+        const auto terms = static_cast<compute>(table::term_begin[1] - table::term_begin[0]);
+        const compute eps = std::numeric_limits<compute>::epsilon();
+        const compute bound = (terms + 4) * eps + compute(std::numeric_limits<double>::epsilon()) +
+                              2 * compute(std::numeric_limits<T>::epsilon());
+        return bound * magnitude;
     }
 
     static bool finite(const compute& v) { return std::isfinite(v); }

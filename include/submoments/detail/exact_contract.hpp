@@ -3,10 +3,12 @@
 //
 // The coordinates are brought to common denominators (x = X / Lx, y = Y / Ly with integers X, Y),
 // so every term of one monomial pattern is an integer product; those are summed over all facets
-// first and multiplied by the big table coefficient once per pattern.
+// first and multiplied by the big table coefficient once per pattern. When the common
+// denominators would be huge, facets are evaluated one by one instead (see contract_exact).
 
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -46,48 +48,30 @@ private:
     std::vector<mpz_class> numbers_;
 };
 
-/// Raw moments M_{p,q}, p + q <= D, in the order of moment_index, of n >= 1 points (indices wrap).
-template <class Table, int D, class Access>
-void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment_count(D)]) {
+// Number of bits of |z| (0 for zero).
+inline std::size_t bit_size(const mpz_class& z) { return sgn(z) == 0 ? 0 : mpz_sizeinbase(z.get_mpz_t(), 2); }
+
+/// out[mu] = sum_t numerator(t) * sum over facets of the integer products of pattern t, for
+/// integer coordinates xs, ys (indices wrap; facets k in [first, last)).
+template <class Table, int D>
+void integer_patterns(const std::vector<mpz_class>& xs, const std::vector<mpz_class>& ys, std::size_t first,
+                      std::size_t last, mpz_class (&out)[moment_count(D)]) {
     const auto& coefficients = exact_coefficients<Table>::get();
-
-    // Common denominators.
-    mpz_class lx = 1;
-    mpz_class ly = 1;
-    for (std::size_t i = 0; i < n; ++i) {
-        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
-        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
-    }
-    std::vector<mpz_class> xs(n);
-    std::vector<mpz_class> ys(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
-        xs[i] *= points.x(i).get_num();
-        mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
-        ys[i] *= points.y(i).get_num();
-    }
-
-    // Point index (k + o) mod n for every facet k and offset o < m, computed once.
+    const std::size_t n = xs.size();
     constexpr int m = Table::support;
-    std::vector<std::size_t> index(n * m);
-    for (std::size_t k = 0; k < n; ++k) {
-        for (int o = 0; o < m; ++o) index[k * m + o] = (k + static_cast<std::size_t>(o)) % n;
-    }
-
     mpz_class product;
     mpz_class pattern_sum;
-    mpz_class numerator;
-    mpz_class denominator;
+    std::size_t at[m];
     int mu = 0;
     for (int d = 0; d <= D; ++d) {
         for (int q = 0; q <= d; ++q, ++mu) {
             const int p = d - q;
-            numerator = 0;
+            out[mu] = 0;
             for (auto t = Table::term_begin[mu]; t < Table::term_begin[mu + 1]; ++t) {
                 const auto& o = Table::term_offsets[t];
                 pattern_sum = 0;
-                for (std::size_t k = 0; k < n; ++k) {
-                    const std::size_t* at = &index[k * m];
+                for (std::size_t k = first; k < last; ++k) {
+                    for (int j = 0; j < m; ++j) at[j] = (k + static_cast<std::size_t>(j)) % n;
                     product = xs[at[o[0]]];
                     for (int i = 1; i <= p; ++i) mpz_mul(product.get_mpz_t(), product.get_mpz_t(), xs[at[o[i]]].get_mpz_t());
                     for (int i = 0; i <= q; ++i) {
@@ -95,17 +79,119 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
                     }
                     pattern_sum += product;
                 }
-                mpz_addmul(numerator.get_mpz_t(), coefficients.numerator(t).get_mpz_t(), pattern_sum.get_mpz_t());
+                mpz_addmul(out[mu].get_mpz_t(), coefficients.numerator(t).get_mpz_t(), pattern_sum.get_mpz_t());
             }
-            // M = numerator / (table denominator * lx^(p+1) * ly^(q+1))
-            mpz_pow_ui(denominator.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(p + 1));
-            mpz_pow_ui(product.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
-            denominator *= product;
-            denominator *= coefficients.denominator(d);
-            mpq_class& r = out[mu];
-            r.get_num() = numerator;
-            r.get_den() = denominator;
-            r.canonicalize();
+        }
+    }
+}
+
+/// Raw moments M_{p,q}, p + q <= D, in the order of moment_index, of n >= 1 points (indices wrap).
+///
+/// Two ways, chosen by the size of the common denominators:
+///  - when the lcm of all denominators stays small (decimals, a few distinct denominators), all
+///    coordinates are brought to it and every product is an integer: one big-integer sum per
+///    monomial pattern, one division at the end;
+///  - otherwise (many distinct prime denominators: the lcm grows with n, and so would every
+///    product) each facet is evaluated with the lcm of its own m points only, and the facets'
+///    rational values are added in a balanced tree, so that denominators grow only where sums
+///    need them.
+template <class Table, int D, class Access>
+void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment_count(D)]) {
+    const auto& coefficients = exact_coefficients<Table>::get();
+    constexpr int count = moment_count(D);
+    constexpr int m = Table::support;
+
+    // Common denominators, given up as soon as they grow past a few times the largest one.
+    mpz_class lx = 1;
+    mpz_class ly = 1;
+    std::size_t largest = 1;
+    bool common = true;
+    for (std::size_t i = 0; i < n && common; ++i) {
+        const mpz_class& dx = points.x(i).get_den();
+        const mpz_class& dy = points.y(i).get_den();
+        largest = std::max({largest, bit_size(dx), bit_size(dy)});
+        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), dx.get_mpz_t());
+        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), dy.get_mpz_t());
+        common = std::max(bit_size(lx), bit_size(ly)) <= 4 * largest + 64;
+    }
+
+    mpz_class numerators[count];
+    mpz_class denominator;
+    mpz_class power;
+    if (common) {
+        std::vector<mpz_class> xs(n);
+        std::vector<mpz_class> ys(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+            xs[i] *= points.x(i).get_num();
+            mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+            ys[i] *= points.y(i).get_num();
+        }
+        integer_patterns<Table, D>(xs, ys, 0, n, numerators);
+        int mu = 0;
+        for (int d = 0; d <= D; ++d) {
+            for (int q = 0; q <= d; ++q, ++mu) {
+                // M = numerator / (table denominator * lx^(p+1) * ly^(q+1))
+                mpz_pow_ui(denominator.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(d - q + 1));
+                mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
+                denominator *= power;
+                denominator *= coefficients.denominator(d);
+                mpq_class& r = out[mu];
+                r.get_num() = numerators[mu];
+                r.get_den() = denominator;
+                r.canonicalize();
+            }
+        }
+        return;
+    }
+
+    // Facet by facet: the m points of facet k as integers over their own common denominators.
+    std::vector<mpq_class> facets(n * count);  // facet k, moment mu at k * count + mu
+    std::vector<mpz_class> xs(m);
+    std::vector<mpz_class> ys(m);
+    for (std::size_t k = 0; k < n; ++k) {
+        lx = 1;
+        ly = 1;
+        for (int j = 0; j < m; ++j) {
+            const std::size_t i = (k + static_cast<std::size_t>(j)) % n;
+            mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+            mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+        }
+        for (int j = 0; j < m; ++j) {
+            const std::size_t i = (k + static_cast<std::size_t>(j)) % n;
+            mpz_divexact(xs[j].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+            xs[j] *= points.x(i).get_num();
+            mpz_divexact(ys[j].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+            ys[j] *= points.y(i).get_num();
+        }
+        // Facet 0 of the m-point window; m >= the offsets, so no wrap inside the window.
+        integer_patterns<Table, D>(xs, ys, 0, 1, numerators);
+        int mu = 0;
+        for (int d = 0; d <= D; ++d) {
+            for (int q = 0; q <= d; ++q, ++mu) {
+                mpz_pow_ui(denominator.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(d - q + 1));
+                mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
+                denominator *= power;
+                mpq_class& r = facets[k * count + static_cast<std::size_t>(mu)];
+                r.get_num() = numerators[mu];
+                r.get_den() = denominator;
+                r.canonicalize();
+            }
+        }
+    }
+    // Balanced pairwise sums: after the pass of width w, facet k (a multiple of 2w) holds the
+    // sum of facets k .. k + 2w - 1.
+    for (std::size_t width = 1; width < n; width *= 2) {
+        for (std::size_t k = 0; k + width < n; k += 2 * width) {
+            for (int mu = 0; mu < count; ++mu) {
+                facets[k * count + static_cast<std::size_t>(mu)] += facets[(k + width) * count + static_cast<std::size_t>(mu)];
+            }
+        }
+    }
+    int mu = 0;
+    for (int d = 0; d <= D; ++d) {
+        for (int q = 0; q <= d; ++q, ++mu) {
+            out[mu] = facets[static_cast<std::size_t>(mu)] / mpq_class(coefficients.denominator(d));
         }
     }
 }

@@ -147,6 +147,15 @@ struct coordinate_of_range<R, std::enable_if_t<point_access<R>::supported>> {
 template <class R>
 using coordinate_t = typename coordinate_of_range<R>::type;
 
+/// Whether a single argument is taken as a point range by the public functions: anything but a
+/// pointer or a number, so that (xy, n) always selects the interleaved overload (an int n
+/// included) while an unsupported range still reaches the static_assert below.
+template <class R>
+inline constexpr bool is_range_argument = !std::is_pointer_v<R> && !std::is_arithmetic_v<R>;
+
+template <class R>
+using enable_if_range = std::enable_if_t<is_range_argument<R>>;
+
 template <class R>
 constexpr void check_point_range() {
     static_assert(is_point_range<R>,

@@ -1,5 +1,5 @@
 # A game-engine style user of the installed package: standard library only, no exceptions,
-# no RTTI, warnings as errors.
+# no RTTI, warnings as errors, strict ISO C++ (every call must be unambiguous by the standard).
 cmake_minimum_required(VERSION 3.16)
 project(submoments_consumer LANGUAGES CXX)
 
@@ -11,7 +11,7 @@ endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE submoments::submoments)
 target_compile_features(consumer PRIVATE cxx_std_17)
-target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -pedantic-errors -fno-exceptions -fno-rtti)
 
 enable_testing()
 add_test(NAME consumer COMMAND consumer)

@@ -2,6 +2,7 @@
 #include <submoments/submoments.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <vector>
 
@@ -49,6 +50,31 @@ int main() {
         ++schemes;
     });
     check(schemes == 7, "seven schemes");
+
+    // Interleaved coordinates with an int count and with a std::size_t count: both must pick
+    // the (const T* xy, std::size_t n) overload, in strict ISO C++ too.
+    std::vector<float> xy = {-2, -1, 2, -1, 2, 1, -2, 1};
+    const int n = 4;
+    const std::size_t size = xy.size() / 2;
+    using submoments::linear;
+    check(submoments::moments<linear, 2>(xy.data(), n)(0, 0) == 8.0f, "moments (float*, int)");
+    check(submoments::moments<linear, 2>(xy.data(), size)(0, 0) == 8.0f, "moments (float*, size_t)");
+    check(*submoments::area<linear>(xy.data(), n) == 8.0f, "area (float*, int)");
+    check(*submoments::area<linear>(xy.data(), size) == 8.0f, "area (float*, size_t)");
+    check((*submoments::centroid<linear>(xy.data(), n))[0] == 0.0f, "centroid (float*, int)");
+    check((*submoments::centroid<linear>(xy.data(), size))[0] == 0.0f, "centroid (float*, size_t)");
+    check(submoments::mass_properties<linear>(xy.data(), n)->mass == 8.0f, "mass_properties (float*, int)");
+    check(submoments::mass_properties<linear>(xy.data(), size)->mass == 8.0f, "mass_properties (float*, size_t)");
+    check(submoments::mass_properties<linear>(xy.data(), n, 2.0f)->mass == 16.0f, "mass_properties (float*, int, density)");
+    check(submoments::central_moments<linear, 2>(xy.data(), n)->area == 8.0f, "central_moments (float*, int)");
+    check(submoments::central_moments<linear, 2>(xy.data(), size)->area == 8.0f, "central_moments (float*, size_t)");
+    check(submoments::subdivide<linear>(xy.data(), n).size() == 8, "subdivide (float*, int)");
+    check(submoments::subdivide<linear>(xy.data(), size).size() == 8, "subdivide (float*, size_t)");
+    const float* cxy = xy.data();
+    check(submoments::mass_properties<linear>(cxy, 4)->mass == 8.0f, "mass_properties (const float*, literal)");
+    const std::vector<double> dxy = {-2, -1, 2, -1, 2, 1, -2, 1};
+    check(submoments::mass_properties<linear>(dxy.data(), 4)->mass == 8.0, "mass_properties (const double*, literal)");
+    check(submoments::mass_properties<linear>(dxy.data(), n, 0.5)->mass == 4.0, "mass_properties (const double*, int, density)");
 
     if (failures == 0) std::printf("consumer: all checks passed\n");
     return failures == 0 ? 0 : 1;

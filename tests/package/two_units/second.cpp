@@ -1,20 +1,8 @@
 #include "units.hpp"
 
-#include <submoments/submoments.hpp>
-
-#include <array>
-#include <vector>
-
-double area_in_second(int scheme_index) {
-    const std::vector<std::array<double, 2>> whale = {{0, 0}, {2, 0}, {2, 1}, {1.0 / 3, 0.25}, {0, 1}};
-    double result = 0;
-    int index = 0;
-    submoments::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        if (index++ == scheme_index) {
-            const auto m = submoments::mass_properties<scheme>(whale);
-            result = m ? m->mass : -1;
-        }
-    });
-    return result;
+// cubic_bspline is instantiated here as well as in first.cpp.
+std::vector<unit_result> evaluate_in_second() {
+    return {evaluate_whale<submoments::cubic_bspline>(), evaluate_whale<submoments::dual_three_point>(),
+            evaluate_whale<submoments::four_point>(), evaluate_whale<submoments::dual_c2_four_point>(),
+            evaluate_whale<submoments::six_point>()};
 }
