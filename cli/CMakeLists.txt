@@ -1,4 +1,4 @@
-# The submoments command. Needs GMP (gmpxx) for --exact.
+# The submoments command. Needs GMP (gmpxx) for --exact. A tool of the source tree: not installed.
 if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "The submoments command needs GMP with C++ support (Debian: libgmp-dev), "
                       "or configure with -DSUBMOMENTS_BUILD_CLI=OFF")
@@ -15,5 +15,4 @@ add_executable(submoments-cli main.cpp)
 set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)
 target_link_libraries(submoments-cli PRIVATE submoments_cli_core)
 target_compile_options(submoments-cli PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
-install(TARGETS submoments-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

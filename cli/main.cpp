@@ -177,15 +177,12 @@ template <class T>
 int run(const options& o, const std::vector<std::array<T, 2>>& points,
         const std::vector<std::array<double, 2>>& drawn_points) {
     std::vector<scheme_report> reports;
-    std::vector<std::vector<std::array<double, 2>>> curves;
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        if (!selected(o, scheme::name)) return;
-        reports.push_back(analyse<scheme>(points, o.degree));
-        if (!o.svg.empty()) curves.push_back(limit_curve<scheme>(drawn_points));
+        if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(points, o.degree));
     });
     for (const auto& r : reports)
-        if (!r.finite) {
+        if (r.overflow) {
             complain("the moments of " + std::string(r.scheme) +
                      " overflow double precision; try --exact");
             return exit_bad_input;
@@ -193,8 +190,11 @@ int run(const options& o, const std::vector<std::array<T, 2>>& points,
 
     if (!o.svg.empty()) {
         std::vector<panel> panels;
-        for (std::size_t i = 0; i < reports.size(); ++i)
-            panels.push_back({&reports[i], drawn_points, curves[i]});
+        submoments::for_each_scheme([&](auto tag) {
+            using scheme = decltype(tag);
+            if (selected(o, scheme::name))
+                panels.push_back(make_panel<scheme>(reports[panels.size()], drawn_points));
+        });
         const std::string title = (o.file_given && o.file != "-" ? base_name(o.file) : "standard input") +
                                   ": " + std::to_string(points.size()) +
                                   (points.size() == 1 ? " control point" : " control points") +

@@ -120,6 +120,9 @@ parsed_number parse_number(std::string_view s) {
     return r;
 }
 
+// The generator rounds its coefficients the same way (normal range only); the command does not
+// link that offline program, so the few lines are repeated here, with the subnormal and
+// overflow cases that input coordinates need.
 double to_double(const mpq_class& q) {
     const int sign = sgn(q);
     if (sign == 0) return 0.0;

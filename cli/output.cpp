@@ -6,11 +6,6 @@
 namespace submoments_cli {
 namespace {
 
-// OpenCV names: m20 for the raw moment, mu20 for the central one.
-std::string moment_name(const char* prefix, int p, int q) {
-    return prefix + std::to_string(p) + std::to_string(q);
-}
-
 std::string json_value(const quantity& v, bool exact) {
     return exact ? "\"" + v.exact + "\"" : seventeen_digits(v.value);
 }
@@ -82,12 +77,9 @@ std::string text_output(const std::vector<scheme_report>& reports) {
         } else {
             rows.push_back({"centroid", "none", r.exact ? "none" : ""});
         }
-        for (int d = 0; d <= r.degree; ++d)
-            for (int q = 0; q <= d; ++q) add(moment_name("m", d - q, q), r.raw[moment_index(d - q, q)]);
+        for (const auto& m : r.raw) add(m.name, m.value);
         if (r.has_centroid)
-            for (int d = 2; d <= r.degree; ++d)
-                for (int q = 0; q <= d; ++q)
-                    add(moment_name("mu", d - q, q), r.central[moment_index(d - q, q)]);
+            for (const auto& m : r.central) add(m.name, m.value);
 
         const std::string double_heading = "nearest double";
         std::size_t width = r.exact ? double_heading.size() : 0;
@@ -119,15 +111,9 @@ std::string json_output(const std::vector<scheme_report>& reports) {
                    json_value(r.centroid[1], r.exact) + "]";
         else
             out += ", \"centroid\": null";
-        for (int d = 0; d <= r.degree; ++d)
-            for (int q = 0; q <= d; ++q)
-                out += ", \"" + moment_name("m", d - q, q) +
-                       "\": " + json_value(r.raw[moment_index(d - q, q)], r.exact);
-        for (int d = 2; d <= r.degree; ++d)
-            for (int q = 0; q <= d; ++q)
-                out += ", \"" + moment_name("mu", d - q, q) + "\": " +
-                       (r.has_centroid ? json_value(r.central[moment_index(d - q, q)], r.exact)
-                                       : std::string("null"));
+        for (const auto& m : r.raw) out += ", \"" + m.name + "\": " + json_value(m.value, r.exact);
+        for (const auto& m : r.central)
+            out += ", \"" + m.name + "\": " + (r.has_centroid ? json_value(m.value, r.exact) : "null");
         if (!r.has_centroid)
             out += std::string(", \"reason\": \"") + submoments::describe(submoments::status::zero_area) +
                    "; the central moments are undefined\"";

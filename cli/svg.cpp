@@ -91,9 +91,8 @@ constexpr double axis_overshoot = 1.3;  // axes a little longer than the ellipse
 
 // What a panel shows, in world coordinates: polygon, curve and the drawn axes.
 box content_box(const panel& pn) {
-    const scheme_report& r = *pn.report;
-    const principal_axes axes = principal_axes_of(r);
-    const double cx = r.centroid[0].value, cy = r.centroid[1].value;
+    const principal_axes axes = principal_axes_of(pn);
+    const double cx = axes.cx, cy = axes.cy;
     const double ux = std::cos(axes.angle), uy = std::sin(axes.angle);
     box b;
     for (const auto& p : pn.control) b.add(p[0], p[1]);
@@ -109,8 +108,9 @@ box content_box(const panel& pn) {
 
 void draw_panel(std::string& out, const panel& pn, double left, double top, double plot_height) {
     const scheme_report& r = *pn.report;
-    const principal_axes axes = principal_axes_of(r);
-    const double cx = r.centroid[0].value, cy = r.centroid[1].value;
+    const principal_axes axes = principal_axes_of(pn);
+    const double cx = r.centroid[0].value, cy = r.centroid[1].value;  // the centroid reported
+    const double ax = axes.cx, ay = axes.cy;                           // the same, in double
     const double ux = std::cos(axes.angle), uy = std::sin(axes.angle);
     const double cell_height = plot_height + caption_height;
 
@@ -144,15 +144,15 @@ void draw_panel(std::string& out, const panel& pn, double left, double top, doub
                    num(v.y(p[1])) + "\" r=\"2.5\" fill=\"" + polygon_color + "\"/>\n";
         if (axes.valid) {
             const double deg = -axes.angle * 180 / 3.14159265358979323846;  // y is flipped
-            out += "<ellipse class=\"inertia-ellipse\" cx=\"" + num(v.x(cx)) + "\" cy=\"" +
-                   num(v.y(cy)) + "\" rx=\"" + num(axes.major * v.scale) + "\" ry=\"" +
+            out += "<ellipse class=\"inertia-ellipse\" cx=\"" + num(v.x(ax)) + "\" cy=\"" +
+                   num(v.y(ay)) + "\" rx=\"" + num(axes.major * v.scale) + "\" ry=\"" +
                    num(axes.minor * v.scale) + "\" transform=\"rotate(" + num(deg) + " " +
-                   num(v.x(cx)) + " " + num(v.y(cy)) + ")\" fill=\"none\" stroke=\"" +
+                   num(v.x(ax)) + " " + num(v.y(ay)) + ")\" fill=\"none\" stroke=\"" +
                    moment_color + "\" stroke-width=\"1.3\"/>\n";
             auto line = [&](const char* which, double dx, double dy) {
                 out += std::string("<line class=\"principal-axis ") + which + "\" x1=\"" +
-                       num(v.x(cx - dx)) + "\" y1=\"" + num(v.y(cy - dy)) + "\" x2=\"" +
-                       num(v.x(cx + dx)) + "\" y2=\"" + num(v.y(cy + dy)) + "\" stroke=\"" +
+                       num(v.x(ax - dx)) + "\" y1=\"" + num(v.y(ay - dy)) + "\" x2=\"" +
+                       num(v.x(ax + dx)) + "\" y2=\"" + num(v.y(ay + dy)) + "\" stroke=\"" +
                        moment_color + "\" stroke-width=\"1.3\" stroke-dasharray=\"7 3 2 3\"/>\n";
             };
             line("major", axis_overshoot * axes.major * ux, axis_overshoot * axes.major * uy);
@@ -216,21 +216,18 @@ void draw_legend(std::string& out, double left, double top, double cell_height) 
 
 }  // namespace
 
-principal_axes principal_axes_of(const scheme_report& r) {
+principal_axes principal_axes_of(const panel& pn) {
     principal_axes a;
-    if (!r.has_centroid || r.central.size() < moment_index(0, 2) + 1) return a;
-    const double area = r.area.value;
-    const double s = area < 0 ? -1 : 1;
-    const double m20 = s * r.central[moment_index(2, 0)].value;
-    const double m11 = s * r.central[moment_index(1, 1)].value;
-    const double m02 = s * r.central[moment_index(0, 2)].value;
-    const double mean = (m20 + m02) / 2, radius = std::hypot((m20 - m02) / 2, m11);
-    const double lambda1 = mean + radius, lambda2 = mean - radius;
-    if (!(lambda1 > 0) || !std::isfinite(lambda1) || !(std::fabs(area) > 0)) return a;
+    if (!pn.mass || !pn.report->has_centroid) return a;
+    const submoments::mass_data<double>& m = *pn.mass;
+    const double lambda1 = m.principal_moments[0], lambda2 = m.principal_moments[1];
+    if (!(lambda1 > 0) || !(m.mass > 0)) return a;
     a.valid = true;
-    a.angle = 0.5 * std::atan2(2 * m11, m20 - m02);
-    a.major = 2 * std::sqrt(lambda1 / std::fabs(area));
-    a.minor = lambda2 > 0 ? 2 * std::sqrt(lambda2 / std::fabs(area)) : 0;
+    a.cx = m.center[0];
+    a.cy = m.center[1];
+    a.angle = m.principal_angle;
+    a.major = 2 * std::sqrt(lambda1 / m.mass);
+    a.minor = lambda2 > 0 ? 2 * std::sqrt(lambda2 / m.mass) : 0;
     return a;
 }
 

@@ -4,7 +4,10 @@
 
 #include "analysis.hpp"
 
+#include <submoments/submoments.hpp>
+
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,19 +18,43 @@ struct panel {
     const scheme_report* report = nullptr;
     std::vector<std::array<double, 2>> control;  ///< the control polygon
     std::vector<std::array<double, 2>> curve;    ///< points close to the limit curve
+    /// The principal axes come from here; none when the library has none (zero area, overflow).
+    std::optional<submoments::mass_data<double>> mass;
 };
 
-/// The principal axes of a region: the eigen-decomposition of [[mu20, mu11], [mu11, mu02]]
-/// divided by the sign of the area, so that both orientations of a curve agree.
+/// Points close to the limit curve: the control polygon subdivided until it has a few
+/// hundred points (at least three steps, fewer for very large inputs).
+template <class Scheme>
+std::vector<std::array<double, 2>> limit_curve(std::vector<std::array<double, 2>> points) {
+    constexpr std::size_t wanted = 400, ceiling = 100000;
+    for (int step = 0; step < 12; ++step) {
+        if (step >= 3 && points.size() >= wanted) break;
+        if (2 * points.size() > ceiling) break;
+        points = submoments::subdivide<Scheme>(points);
+    }
+    return points;
+}
+
+/// The panel of `report`, which is about the `Scheme` curve on `control`. The axes are drawn
+/// in double also in exact mode: a picture needs no more.
+template <class Scheme>
+panel make_panel(const scheme_report& report, const std::vector<std::array<double, 2>>& control) {
+    panel pn{&report, control, limit_curve<Scheme>(control), std::nullopt};
+    if (const auto mass = submoments::mass_properties<Scheme>(control)) pn.mass = *mass;
+    return pn;
+}
+
+/// The principal axes of the region and the ellipse of equal inertia, of either orientation.
 struct principal_axes {
-    bool valid = false;         ///< false without a centroid or when the larger eigenvalue is <= 0
-    double angle = 0;           ///< radians, direction of the major axis
+    bool valid = false;           ///< false without mass properties or when the larger moment is <= 0
+    double cx = 0, cy = 0;        ///< the center
+    double angle = 0;             ///< radians, direction of the major axis
     double major = 0, minor = 0;  ///< semi-axes of the ellipse of equal inertia
 };
 
 /// A uniform ellipse with semi-axes a, b has second moments A a^2 / 4 and A b^2 / 4 about
 /// its axes (A = pi a b), so the ellipse with the region's moments has a = 2 sqrt(lambda1 / A).
-principal_axes principal_axes_of(const scheme_report& r);
+principal_axes principal_axes_of(const panel& pn);
 
 /// A complete SVG document; `title` goes at the top. Panels are laid out in a grid of at
 /// most four columns, followed by a legend.

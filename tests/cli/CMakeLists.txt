@@ -9,12 +9,20 @@ target_link_libraries(test_cli_parsing PRIVATE submoments_cli_core submoments_te
 submoments_strict_warnings(test_cli_parsing)
 catch_discover_tests(test_cli_parsing TEST_PREFIX "cli.")
 
+# A configured tree installs, without the command.
+add_test(NAME cli.not_installed
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install
+                 -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(cli.not_installed PROPERTIES TIMEOUT 120)
+
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(WARNING "python3 not found: the tests that run the submoments command are skipped")
   return()
 endif()
-foreach(_check paper_values json exact_and_double bad_input svg)
+foreach(_check paper_values json exact_and_double bad_input svg overflow)
   add_test(NAME cli.command.${_check}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_command.py ${_check}
                    $<TARGET_FILE:submoments-cli> ${PROJECT_SOURCE_DIR}/cli/examples

@@ -2,7 +2,7 @@
 """Runs the submoments command and checks what it prints (Python 3, standard library only).
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
-CHECK is one of paper_values, json, exact_and_double, bad_input, svg.
+CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow.
 """
 import json
 import math
@@ -347,10 +347,81 @@ def check_svg():
     code, out, err = run(["--svg", path], "0 0\n1 0\n3 0\n")
     root = ET.parse(path).getroot()
     check(not [e for e in root.iter() if e.get("class") == "centroid"], "flat curve: no centroid drawn")
+    # Either orientation gives the same axes and ellipse, also at a degree without them.
+    def drawn(path, stdin, args):
+        code, out, err = run(args + ["--svg", path], stdin)
+        check(code == 0 and err == "", f"--svg {args}: exit {code}, {err!r}")
+        root = ET.parse(path).getroot()
+        return [e.attrib for e in root.iter() if e.get("class") in
+                ("inertia-ellipse", "principal-axis major", "principal-axis minor", "centroid")]
+    reverse = "".join(reversed(WHALE.splitlines(keepends=True)))
+    ccw = drawn(os.path.join(WORK, "ccw.svg"), WHALE, ["--scheme", "four-point"])
+    cw = drawn(os.path.join(WORK, "cw.svg"), reverse, ["--scheme", "four-point", "--degree", "0"])
+    check(len(ccw) == 4 and cw == ccw, f"clockwise whale drawn as {cw}, counter-clockwise as {ccw}")
+    # Second moments beyond double: the picture of --degree 1 has the centroid, but no axes.
+    kinds = [e.get("class") for e in drawn(os.path.join(WORK, "large.svg"), "0 0\n1e100 0\n0 1e100\n",
+                                            ["--scheme", "linear", "--degree", "1"])]
+    check(kinds == ["centroid"], f"1e100 triangle: drawn {kinds}")
+
+# ---------------------------------------------------------------------------
+def square(side):
+    return f"0 0\n{side} 0\n{side} {side}\n0 {side}\n"
+
+
+def check_overflow():
+    """Large coordinates: the moments asked for are right when they fit in double, and an
+    overflow is an error (exit 2), never a wrong answer."""
+    os.makedirs(WORK, exist_ok=True)
+    big = square("1e70")
+
+    def near(got, want):
+        return isinstance(got, (int, float)) and abs(got - want) <= 1e-14 * abs(want)
+
+    # Degree 1 needs products of three coordinates (1e210): fine in double.
+    obj = one(["--scheme", "linear", "--degree", "1"], big)
+    check(near(obj["area"], 1e140) and near(obj["m10"], 5e209) and near(obj["m01"], 5e209),
+          f"1e70 square, degree 1: {obj}")
+    check(obj["centroid"] is not None and all(near(c, 5e69) for c in obj["centroid"])
+          and "reason" not in obj, f"1e70 square, degree 1: centroid {obj}")
+    # Degree 2 (1e280) still fits, for every scheme: the unit square's moments scaled.
+    unit = {o["scheme"]: o for o in run_json(["--exact"], SQUARE)}
+    for o in run_json([], big):
+        u = unit[o["scheme"]]
+        for key, power in [("area", 2), ("m10", 3), ("m20", 4), ("m11", 4), ("mu20", 4), ("mu02", 4)]:
+            check(near(o[key], float(F(u[key])) * 10.0 ** (70 * power)),
+                  f"1e70 square, {o['scheme']}: {key} {o[key]} vs {float(F(u[key]))}e{70 * power}")
+        check(o["centroid"] is not None
+              and all(near(c, float(F(uc)) * 1e70) for c, uc in zip(o["centroid"], u["centroid"])),
+              f"1e70 square, {o['scheme']}: centroid {o['centroid']}")
+
+    # Overflow: degree 3 of the same square (1e350), any degree of a 1e200 square.
+    svg = os.path.join(WORK, "overflow.svg")
+    message = "overflow double precision; try --exact"
+    for args, points in [(["--scheme", "linear", "--degree", "3"], big), (["--degree", "0"], square("1e200")),
+                         ([], square("1e200")), (["--json", "--scheme", "six-point"], square("1e200")),
+                         (["--degree", "1", "--svg", svg], square("-1e200"))]:
+        if os.path.exists(svg):
+            os.remove(svg)
+        code, out, err = run(args, points)
+        check(code == 2 and out == "" and err.count("\n") == 1 and err.startswith("submoments: ")
+              and message in err, f"{args} {points!r}: exit {code}, stdout {out!r}, stderr {err!r}")
+        check(not os.path.exists(svg), f"{args}: an SVG was written despite the overflow")
+    # ... which --exact computes.
+    obj = one(["--exact", "--scheme", "linear"], square("1e200"))
+    check(obj["area"] == str(10**400) and obj["centroid"] == [str(5 * 10**199)] * 2, f"--exact 1e200: {obj}")
+
+    # A flat curve written in decimals is flat only up to rounding in double: it has no
+    # centroid there either, rather than one made of rounding errors.
+    for points in ["0 0\n1 0.1\n3 0.3\n", "0.1 0.7\n0.3 2.1\n0.7 4.9\n"]:
+        for mode in (["--exact"], []):
+            obj = one(mode + ["--scheme", "linear"], points)
+            check(obj["centroid"] is None and obj["mu20"] is None and "zero" in obj.get("reason", ""),
+                  f"{mode} {points!r}: {obj}")
 
 
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
-          "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg}
+          "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
+          "overflow": check_overflow}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:
