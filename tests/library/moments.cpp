@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,8 @@ void* operator new[](std::size_t size) {
 }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_allocation(size); }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_allocation(size); }
+// These replacements pair malloc with free; GCC 12 still sees "new then free" after inlining.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
@@ -246,6 +249,46 @@ TEST_CASE("moments: repeated points are allowed") {
     CHECK(m(1, 0) == Approx(0.5));
     CHECK(m(2, 0) == Approx(1.0 / 3));
     CHECK(m(1, 1) == Approx(0.25));
+}
+
+// The B-spline schemes evaluate degrees >= 1 by Gauss quadrature per facet: it must agree with
+// the table contraction (exact in exact arithmetic both) on random curves, all sizes and degrees.
+template <class Scheme, int D>
+void check_quadrature_against_table(const std::vector<test::point>& curve) {
+    namespace dt = sm::detail;
+    const auto local = [&](std::size_t i) { return curve[i]; };
+    double table[dt::moment_count(D)] = {};
+    double quadrature[dt::moment_count(D)] = {};
+    double table_magnitude = 0;
+    double quadrature_magnitude = 0;
+    dt::contract<dt::double_table<Scheme>, D>(local, curve.size(), table, table_magnitude);
+    dt::contract_scheme<Scheme, D>(local, curve.size(), quadrature, quadrature_magnitude);
+    CHECK(quadrature_magnitude == table_magnitude);
+    double radius = 0;
+    for (const auto& p : curve) radius = std::max({radius, std::fabs(p[0]), std::fabs(p[1])});
+    for (int d = 0; d <= D; ++d)
+        for (int q = 0; q <= d; ++q) {
+            const int mu = dt::moment_index(d - q, q);
+            const double scale = std::fabs(table[0]) * std::pow(radius, d);
+            CAPTURE(Scheme::name, D, curve.size(), d - q, q, table[mu], quadrature[mu]);
+            CHECK(std::fabs(quadrature[mu] - table[mu]) <= 1e-13 * scale);
+        }
+}
+
+TEST_CASE("moments: the quadrature of the B-spline schemes equals the table contraction") {
+    std::mt19937_64 rng(20261213);
+    for (std::size_t n : {3, 4, 5, 7, 17, 255, 256, 257, 600, 1031}) {
+        const auto curve = test::translated(test::random_star(rng, n), 0.3, -0.2);
+        sm::for_each_scheme([&](auto scheme) {
+            using S = decltype(scheme);
+            if constexpr (sm::detail::bspline_order<S> != 0) {
+                check_quadrature_against_table<S, 0>(curve);
+                check_quadrature_against_table<S, 1>(curve);
+                check_quadrature_against_table<S, 2>(curve);
+                check_quadrature_against_table<S, 3>(curve);
+            }
+        });
+    }
 }
 
 TEST_CASE("moments: no heap allocation for float and double") {

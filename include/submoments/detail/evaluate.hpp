@@ -60,22 +60,35 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         }
         // One pass checks the input and finds the mean of the control points, the reference:
         // coordinates relative to it are small, so translation costs no precision.
+        // Four partial sums (fixed order) keep the pass from being one long chain of additions.
         const compute x0 = points.x(0);
         const compute y0 = points.y(0);
-        compute sx = 0;
-        compute sy = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const compute x = points.x(i);
-            const compute y = points.y(i);
-            if (!std::isfinite(x) || !std::isfinite(y)) {
-                r.state = status::non_finite_input;
-                return r;
+        compute sx[4] = {};
+        compute sy[4] = {};
+        bool finite = true;
+        std::size_t k = 0;
+        for (; k + 4 <= n; k += 4) {
+            for (std::size_t j = 0; j < 4; ++j) {
+                const compute x = points.x(k + j);
+                const compute y = points.y(k + j);
+                finite &= std::isfinite(x) & std::isfinite(y);
+                sx[j] += x - x0;
+                sy[j] += y - y0;
             }
-            sx += x - x0;
-            sy += y - y0;
         }
-        r.ref_x = x0 + sx / static_cast<compute>(n);
-        r.ref_y = y0 + sy / static_cast<compute>(n);
+        for (; k < n; ++k) {
+            const compute x = points.x(k);
+            const compute y = points.y(k);
+            finite &= std::isfinite(x) & std::isfinite(y);
+            sx[0] += x - x0;
+            sy[0] += y - y0;
+        }
+        if (!finite) {
+            r.state = status::non_finite_input;
+            return r;
+        }
+        r.ref_x = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(n);
+        r.ref_y = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(n);
         if (!std::isfinite(r.ref_x) || !std::isfinite(r.ref_y)) {  // only for coordinates near overflow
             r.ref_x = x0;
             r.ref_y = y0;
@@ -86,7 +99,7 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             return std::array<compute, 2>{compute(points.x(i)) - rx, compute(points.y(i)) - ry};
         };
         compute magnitude = 0;
-        contract<double_table<Scheme>, D>(shifted, n, r.m, magnitude);
+        contract_scheme<Scheme, D>(shifted, n, r.m, magnitude);
         for (const compute& v : r.m) {
             if (!std::isfinite(v)) r.state = status::non_finite_input;
         }

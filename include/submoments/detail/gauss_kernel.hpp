@@ -1,0 +1,156 @@
+#pragma once
+// Gauss-Legendre quadrature per facet for the polynomial B-spline schemes (linear, Chaikin,
+// cubic B-spline): a facet is the polynomial piece P(t) = sum_i b_i(t) P_{k+i}, t in [0, 1], of
+// degree m - 1, and by Green's theorem
+//   M_{p,q} = 1/(p+1) sum_facets int_0^1 X^{p+1} Y^q Y' dt,
+// a polynomial of degree (d+1)(m-1) + m-2 in t, which G = that/2 + 1 nodes integrate exactly
+// (in exact arithmetic). Far fewer operations per facet than the tables for these schemes.
+
+#include <cmath>
+#include <cstddef>
+
+#include "../schemes.hpp"
+#include "chunk_frame.hpp"
+#include "moment_index.hpp"
+
+namespace submoments::detail {
+
+/// The B-spline order m of a scheme whose facets are uniform B-spline pieces, else 0.
+template <class Scheme>
+inline constexpr int bspline_order = 0;
+template <>
+inline constexpr int bspline_order<linear> = 2;
+template <>
+inline constexpr int bspline_order<chaikin> = 3;
+template <>
+inline constexpr int bspline_order<cubic_bspline> = 4;
+
+constexpr int gauss_nodes(int m, int D) { return ((D + 1) * (m - 1) + m - 2) / 2 + 1; }
+
+/// Nodes on [0, 1], weights (summing to 1), and the basis b_i and b_i' at the nodes, computed
+/// once in long double and rounded to C.
+template <int m, int G, class C>
+struct gauss_rule {
+    C b[G][m];
+    C db[G][m];
+    C w[G];
+
+    static const gauss_rule& get() {
+        static const gauss_rule rule = make();  // literal type, no heap
+        return rule;
+    }
+
+private:
+    // The uniform B-spline segments of order m, b_i for the facet's control point i (offset 0
+    // is the facet's first point, as in the tables' global form), and their derivatives.
+    static void basis(long double t, long double (&v)[m], long double (&dv)[m]) {
+        const long double s = 1 - t;
+        if constexpr (m == 2) {
+            v[0] = s, v[1] = t;
+            dv[0] = -1, dv[1] = 1;
+        } else if constexpr (m == 3) {
+            v[0] = s * s / 2, v[1] = (1 + 2 * t - 2 * t * t) / 2, v[2] = t * t / 2;
+            dv[0] = -s, dv[1] = 1 - 2 * t, dv[2] = t;
+        } else {
+            static_assert(m == 4, "B-spline orders 2, 3 and 4");
+            v[0] = s * s * s / 6;
+            v[1] = (4 - 6 * t * t + 3 * t * t * t) / 6;
+            v[2] = (1 + 3 * t + 3 * t * t - 3 * t * t * t) / 6;
+            v[3] = t * t * t / 6;
+            dv[0] = -s * s / 2;
+            dv[1] = (-12 * t + 9 * t * t) / 6;
+            dv[2] = (3 + 6 * t - 9 * t * t) / 6;
+            dv[3] = t * t / 2;
+        }
+    }
+
+    static gauss_rule make() {
+        gauss_rule r{};
+        const long double pi = 3.141592653589793238462643383279502884L;
+        for (int g = 0; g < G; ++g) {
+            // Newton on the Legendre polynomial P_G from the usual cosine guess.
+            long double z = std::cos(pi * (g + 0.75L) / (G + 0.5L));
+            long double derivative = 1;
+            for (int it = 0; it < 100; ++it) {
+                long double p0 = 1;
+                long double p1 = z;
+                for (int k = 2; k <= G; ++k) {
+                    const long double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                derivative = G * (z * p1 - p0) / (z * z - 1);
+                const long double step = p1 / derivative;
+                z -= step;
+                if (std::fabs(step) < 1e-19L) break;
+            }
+            const long double t = (1 - z) / 2;
+            long double v[m];
+            long double dv[m];
+            basis(t, v, dv);
+            r.w[g] = static_cast<C>(1 / ((1 - z * z) * derivative * derivative));  // on [0, 1]
+            for (int i = 0; i < m; ++i) {
+                r.b[g][i] = static_cast<C>(v[i]);
+                r.db[g][i] = static_cast<C>(dv[i]);
+            }
+        }
+        return r;
+    }
+};
+
+/// Adds w X^{p+1} Y^q Y' at node g to out[moment_index(p, q)][f] for the chunk's facets f:
+/// facets are the innermost loop (vectorised, no reduction), y at frame + y_start.
+template <int m, int D, int y_start, class C>
+inline void gauss_node(const C* frame, int count, const gauss_rule<m, gauss_nodes(m, D), C>& rule, int g,
+                       C (*out)[frame_chunk]) {
+    C b[m];
+    C db[m];
+    for (int i = 0; i < m; ++i) b[i] = rule.b[g][i], db[i] = rule.db[g][i];
+    const C w = rule.w[g];
+    const C* x = frame;
+    const C* y = frame + y_start;
+    for (int f = 0; f < count; ++f) {
+        C X = b[0] * x[f];
+        C Y = b[0] * y[f];
+        C V = db[0] * y[f];
+        static_for<m - 1>([&](auto j) {
+            constexpr int i = decltype(j)::value + 1;
+            X += b[i] * x[f + i];
+            Y += b[i] * y[f + i];
+            V += db[i] * y[f + i];
+        });
+        C xp = w * V * X;  // w X^{p+1} Y'
+        static_for<D + 1>([&](auto pc) {
+            constexpr int p = decltype(pc)::value;
+            C term = xp;
+            static_for<D + 1 - p>([&](auto qc) {
+                constexpr int q = decltype(qc)::value;
+                out[moment_index(p, q)][f] += term;
+                term *= Y;
+            });
+            xp *= X;
+        });
+    }
+}
+
+/// The chunk's raw moments M_{p,q} (including the 1/(p+1)) into sums; lanes of L facets.
+template <int m, int D, int L, int y_start, class C>
+void gauss_chunk(const C* frame, int count, C (&sums)[moment_count(D)]) {
+    static_assert(frame_chunk % L == 0, "whole lane groups per chunk");
+    const auto& rule = gauss_rule<m, gauss_nodes(m, D), C>::get();
+    alignas(64) C out[moment_count(D)][frame_chunk];
+    const int lanes_end = (count + L - 1) / L * L;  // zero only what is summed (small n: latency)
+    for (int mu = 0; mu < moment_count(D); ++mu)
+        for (int f = 0; f < lanes_end; ++f) out[mu][f] = 0;
+    for (int g = 0; g < gauss_nodes(m, D); ++g) gauss_node<m, D, y_start>(frame, count, rule, g, out);
+    for (int p = 0; p <= D; ++p)
+        for (int q = 0; p + q <= D; ++q) {
+            C* o = out[moment_index(p, q)];
+            C v[L] = {};
+            for (int f = 0; f < count; f += L)
+                for (int j = 0; j < L; ++j) v[j] += o[f + j];
+            sums[moment_index(p, q)] = sum_lanes<L>(v) / C(p + 1);
+        }
+}
+
+}  // namespace submoments::detail
