@@ -77,19 +77,15 @@ TEST_CASE("central_moments: a rectangle far from the origin (double, float, inte
 }
 
 TEST_CASE("central_moments: no heap allocation for float and double") {
-    std::mt19937_64 rng(79);
-    const auto p = test::translated(test::random_star(rng, 40), 1e3, -2e3);
-    std::vector<std::array<float, 2>> f;
-    for (const auto& v : p) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
     double sink = 0;
-    const std::size_t before = test::allocation_count();
-    sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        sink += (*sm::central_moments<scheme, scheme::max_degree>(p))(2, 0);
-        sink += static_cast<double>((*sm::central_moments<scheme, 2>(f))(0, 2));
+    const std::size_t made = test::allocations_while([&](const auto& p, const auto& q) {
+        sm::for_each_scheme([&](auto tag) {
+            using scheme = decltype(tag);
+            sink += (*sm::central_moments<scheme, scheme::max_degree>(p))(2, 0);
+            sink += static_cast<double>((*sm::central_moments<scheme, 2>(q))(0, 2));
+        });
     });
-    const std::size_t after = test::allocation_count();
-    CHECK(after == before);
+    CHECK(made == 0);
     CHECK(sink != 0);
 }
 

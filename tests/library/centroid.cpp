@@ -102,18 +102,14 @@ TEST_CASE("centroid: follows a translation of the control points") {
 }
 
 TEST_CASE("centroid: no heap allocation for float and double") {
-    std::mt19937_64 rng(34);
-    const auto p = test::translated(test::random_star(rng, 40), 1e3, -2e3);
-    std::vector<std::array<float, 2>> f;
-    for (const auto& v : p) f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
     double sink = 0;
-    const std::size_t before = test::allocation_count();
-    sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        sink += (*sm::centroid<scheme>(p))[0];
-        sink += static_cast<double>((*sm::centroid<scheme>(f))[1]);
+    const std::size_t made = test::allocations_while([&](const auto& p, const auto& q) {
+        sm::for_each_scheme([&](auto tag) {
+            using scheme = decltype(tag);
+            sink += (*sm::centroid<scheme>(p))[0];
+            sink += static_cast<double>((*sm::centroid<scheme>(q))[1]);
+        });
     });
-    const std::size_t after = test::allocation_count();
-    CHECK(after == before);
+    CHECK(made == 0);
     CHECK(sink != 0);
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -169,12 +170,16 @@ TEST_CASE("rational: moments(subdivide(P)) == moments(P) exactly, every scheme a
     });
 }
 
-TEST_CASE("rational: B-spline schemes equal the exact integral over their polynomial segments") {
-    std::mt19937_64 rng(62);
+namespace {
+
+/// Every moment through degree 3 of the three B-spline schemes against the exact integral over
+/// their polynomial segments, for the polygons make(n), n in `sizes`.
+template <class Make>
+void check_against_segments(Make&& make, std::initializer_list<std::size_t> sizes) {
     const auto check = [&](auto tag, int m) {
         using scheme = decltype(tag);
-        for (std::size_t n : {1u, 2u, 3u, 6u}) {
-            const auto p = test::random_rational_polygon(rng, n);
+        for (std::size_t n : sizes) {
+            const auto p = make(n);
             const auto segments = test::bspline_segments(p, m);
             const auto moments = sm::moments<scheme, 3>(p);
             REQUIRE(moments);
@@ -186,6 +191,13 @@ TEST_CASE("rational: B-spline schemes equal the exact integral over their polyno
     check(sm::linear{}, 2);
     check(sm::chaikin{}, 3);
     check(sm::cubic_bspline{}, 4);
+}
+
+}  // namespace
+
+TEST_CASE("rational: B-spline schemes equal the exact integral over their polynomial segments") {
+    std::mt19937_64 rng(62);
+    check_against_segments([&](std::size_t n) { return test::random_rational_polygon(rng, n); }, {1u, 2u, 3u, 6u});
 }
 
 TEST_CASE("rational: translation, rotation, reversal and scaling follow the formulas") {
@@ -325,21 +337,7 @@ TEST_CASE("rational: central_moments and the other functions take (pointer, int)
 
 TEST_CASE("rational: many distinct prime denominators, exact and fast") {
     // The B-spline schemes against direct integration of their segments.
-    const auto check = [&](auto tag, int m) {
-        using scheme = decltype(tag);
-        for (std::size_t n : {2u, 3u, 40u}) {
-            const auto p = test::prime_denominator_polygon(n);
-            const auto segments = test::bspline_segments(p, m);
-            const auto moments = sm::moments<scheme, 3>(p);
-            REQUIRE(moments);
-            INFO(scheme::name << ", n = " << n);
-            for (int d = 0; d <= 3; ++d)
-                for (int k = 0; k <= d; ++k) CHECK(moments(d - k, k) == test::segment_moment(segments, d - k, k));
-        }
-    };
-    check(sm::linear{}, 2);
-    check(sm::chaikin{}, 3);
-    check(sm::cubic_bspline{}, 4);
+    check_against_segments([](std::size_t n) { return test::prime_denominator_polygon(n); }, {2u, 3u, 40u});
     // Every scheme: invariance under subdivision, which keeps the denominators distinct.
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);

@@ -85,6 +85,33 @@ void integer_patterns(const std::vector<mpz_class>& xs, const std::vector<mpz_cl
     }
 }
 
+/// out[mu] = numerators[mu] / (lx^(p+1) ly^(q+1)): undoes the scaling of integer coordinates
+/// x = X / lx, y = Y / ly in a moment with p+1 x factors and q+1 y factors.
+template <int D>
+void over_coordinate_denominators(const mpz_class (&numerators)[moment_count(D)], const mpz_class& lx,
+                                  const mpz_class& ly, mpq_class* out) {
+    mpz_class power;
+    int mu = 0;
+    for (int d = 0; d <= D; ++d) {
+        for (int q = 0; q <= d; ++q, ++mu) {
+            mpq_class& r = out[mu];
+            mpz_pow_ui(r.get_den_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(d - q + 1));
+            mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
+            r.get_den() *= power;
+            r.get_num() = numerators[mu];
+            r.canonicalize();
+        }
+    }
+}
+
+/// Divides every moment of degree d by the table's common denominator of that degree.
+template <int D, class Coefficients>
+void divide_by_table_denominators(const Coefficients& coefficients, mpq_class* out) {
+    int mu = 0;
+    for (int d = 0; d <= D; ++d)
+        for (int q = 0; q <= d; ++q, ++mu) out[mu] /= mpq_class(coefficients.denominator(d));
+}
+
 /// Raw moments M_{p,q}, p + q <= D, in the order of moment_index, of n >= 1 points (indices wrap).
 ///
 /// Two ways, chosen by the size of the common denominators:
@@ -116,8 +143,6 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
     }
 
     mpz_class numerators[count];
-    mpz_class denominator;
-    mpz_class power;
     if (common) {
         std::vector<mpz_class> xs(n);
         std::vector<mpz_class> ys(n);
@@ -128,20 +153,8 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
             ys[i] *= points.y(i).get_num();
         }
         integer_patterns<Table, D>(xs, ys, 0, n, numerators);
-        int mu = 0;
-        for (int d = 0; d <= D; ++d) {
-            for (int q = 0; q <= d; ++q, ++mu) {
-                // M = numerator / (table denominator * lx^(p+1) * ly^(q+1))
-                mpz_pow_ui(denominator.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(d - q + 1));
-                mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
-                denominator *= power;
-                denominator *= coefficients.denominator(d);
-                mpq_class& r = out[mu];
-                r.get_num() = numerators[mu];
-                r.get_den() = denominator;
-                r.canonicalize();
-            }
-        }
+        over_coordinate_denominators<D>(numerators, lx, ly, out);
+        divide_by_table_denominators<D>(coefficients, out);
         return;
     }
 
@@ -166,18 +179,7 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
         }
         // Facet 0 of the m-point window; m >= the offsets, so no wrap inside the window.
         integer_patterns<Table, D>(xs, ys, 0, 1, numerators);
-        int mu = 0;
-        for (int d = 0; d <= D; ++d) {
-            for (int q = 0; q <= d; ++q, ++mu) {
-                mpz_pow_ui(denominator.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(d - q + 1));
-                mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(q + 1));
-                denominator *= power;
-                mpq_class& r = facets[k * count + static_cast<std::size_t>(mu)];
-                r.get_num() = numerators[mu];
-                r.get_den() = denominator;
-                r.canonicalize();
-            }
-        }
+        over_coordinate_denominators<D>(numerators, lx, ly, &facets[k * count]);
     }
     // Balanced pairwise sums: after the pass of width w, facet k (a multiple of 2w) holds the
     // sum of facets k .. k + 2w - 1.
@@ -188,12 +190,8 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
             }
         }
     }
-    int mu = 0;
-    for (int d = 0; d <= D; ++d) {
-        for (int q = 0; q <= d; ++q, ++mu) {
-            out[mu] = facets[static_cast<std::size_t>(mu)] / mpq_class(coefficients.denominator(d));
-        }
-    }
+    for (int mu = 0; mu < count; ++mu) out[mu] = facets[static_cast<std::size_t>(mu)];
+    divide_by_table_denominators<D>(coefficients, out);
 }
 
 }  // namespace submoments::detail
