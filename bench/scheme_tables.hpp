@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include <submoments/schemes.hpp>
 #include <submoments/tables/chaikin.hpp>
 #include <submoments/tables/cubic_bspline.hpp>
 #include <submoments/tables/dual_c2_four_point.hpp>
@@ -15,6 +16,10 @@
 #include <submoments/tables/six_point.hpp>
 
 namespace submoments_bench::table {
+
+/// The table struct of a library scheme tag.
+template <class Tag>
+struct of_tag;
 
 #define SUBMOMENTS_BENCH_TABLE(stem_, name_)                                                  \
     struct stem_ {                                                                            \
@@ -29,6 +34,10 @@ namespace submoments_bench::table {
         static constexpr const auto& term_begin = submoments::tables::stem_::term_begin;      \
         static constexpr const auto& term_offsets = submoments::tables::stem_::term_offsets;  \
         static constexpr const auto& term_coefficients = submoments::tables::stem_::term_coefficients; \
+    };                                                                                        \
+    template <>                                                                               \
+    struct of_tag<submoments::stem_> {                                                        \
+        using type = stem_;                                                                   \
     };
 
 SUBMOMENTS_BENCH_TABLE(linear, "linear")
@@ -40,16 +49,10 @@ SUBMOMENTS_BENCH_TABLE(dual_c2_four_point, "dual-c2-four-point")
 SUBMOMENTS_BENCH_TABLE(six_point, "six-point")
 #undef SUBMOMENTS_BENCH_TABLE
 
-/// Calls f(Table{}) for the seven schemes, in the contract's order.
+/// Calls f(Table{}) for the seven schemes, in the library's order.
 template <class F>
 void for_each(F&& f) {
-    f(linear{});
-    f(chaikin{});
-    f(cubic_bspline{});
-    f(dual_three_point{});
-    f(four_point{});
-    f(dual_c2_four_point{});
-    f(six_point{});
+    submoments::for_each_scheme([&](auto tag) { f(typename of_tag<decltype(tag)>::type{}); });
 }
 
 /// Moment index mu(p, q) of the tables.

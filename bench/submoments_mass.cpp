@@ -34,13 +34,10 @@ void register_scheme() {
 
 template <class T>
 void register_type() {
-    register_scheme<submoments::linear, table::linear, T>();
-    register_scheme<submoments::chaikin, table::chaikin, T>();
-    register_scheme<submoments::cubic_bspline, table::cubic_bspline, T>();
-    register_scheme<submoments::dual_three_point, table::dual_three_point, T>();
-    register_scheme<submoments::four_point, table::four_point, T>();
-    register_scheme<submoments::dual_c2_four_point, table::dual_c2_four_point, T>();
-    register_scheme<submoments::six_point, table::six_point, T>();
+    submoments::for_each_scheme([](auto tag) {
+        using scheme = decltype(tag);
+        register_scheme<scheme, typename table::of_tag<scheme>::type, T>();
+    });
 }
 
 const registrar mass_benchmarks([] {
