@@ -144,7 +144,7 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
             }
         } else {
             if (o.file_given) {
-                error = "more than one input file: " + quoted(o.file) + " and " + quoted(arg);
+                error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
                 return false;
             }
             o.file = arg;
@@ -205,7 +205,7 @@ int run(const options& o, const std::vector<std::array<T, 2>>& points,
         const int saved_errno = errno;
         if (file && std::fclose(file) != 0) written = false;
         if (!written) {
-            complain("cannot write " + quoted(o.svg) + ": " + std::strerror(saved_errno ? saved_errno : errno));
+            complain("cannot write " + quoted_path(o.svg) + ": " + std::strerror(saved_errno ? saved_errno : errno));
             return exit_bad_input;
         }
     }

@@ -49,8 +49,7 @@ const char* count_word(std::size_t n) {
 
 }  // namespace
 
-std::string quoted(std::string_view text) {
-    constexpr std::size_t limit = 60;
+std::string quoted(std::string_view text, std::size_t limit) {
     std::string r = "\"";
     for (std::size_t i = 0; i < text.size() && i < limit; ++i) {
         const unsigned char c = static_cast<unsigned char>(text[i]);
@@ -126,7 +125,7 @@ bool read_text(const std::string& path, std::string& text, std::string& error) {
     const bool from_stdin = path == "-";
     std::FILE* file = from_stdin ? stdin : std::fopen(path.c_str(), "rb");
     if (!file) {
-        error = "cannot read " + quoted(path) + ": " + std::strerror(errno);
+        error = "cannot read " + quoted_path(path) + ": " + std::strerror(errno);
         return false;
     }
     text.clear();
@@ -137,7 +136,7 @@ bool read_text(const std::string& path, std::string& text, std::string& error) {
     const int saved_errno = errno;
     if (!from_stdin) std::fclose(file);
     if (failed) {
-        error = "cannot read " + quoted(from_stdin ? "standard input" : path) + ": " +
+        error = "cannot read " + quoted_path(from_stdin ? "standard input" : path) + ": " +
                 std::strerror(saved_errno);
         return false;
     }

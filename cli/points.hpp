@@ -24,7 +24,11 @@ bool parse_points(std::string_view text, point_list& out, std::string& error);
 /// `cannot read "name": reason`.
 bool read_text(const std::string& path, std::string& text, std::string& error);
 
-/// `text` quoted for a message: control characters shown as '?', long texts cut with "...".
-std::string quoted(std::string_view text);
+/// `text` quoted for a message: control characters shown as '?', texts longer than
+/// `limit` cut with "...". File names pass no limit: a cut name would not say which file.
+std::string quoted(std::string_view text, std::size_t limit = 60);
+
+/// A file name quoted for a message, never cut.
+inline std::string quoted_path(std::string_view path) { return quoted(path, path.size()); }
 
 }  // namespace submoments_cli

@@ -225,6 +225,7 @@ def check_exact_and_double():
 def check_bad_input():
     os.makedirs(WORK, exist_ok=True)
     svg = os.path.join(WORK, "bad.svg")
+    LONG_MISSING = os.path.join(WORK, "a-directory-name-long-enough-to-pass-any-cut", "no-such-file.txt")
     cases = [
         # (arguments, standard input, expected part of the message)
         ([], "0 0\n1 0\n1.5 x\n", 'line 3: expected two numbers, got "1.5 x" ("x" is not a number)'),
@@ -244,7 +245,8 @@ def check_bad_input():
         (["--degree", "9"], WHALE, "--degree 9 is beyond the tables of linear, which go up to degree 3"),
         (["--degree", "two"], WHALE, '--degree expects a whole number, got "two"'),
         (["--frobnicate"], WHALE, 'unknown option "--frobnicate"'),
-        ([os.path.join(WORK, "no-such-file.txt")], "", 'no-such-file.txt": No such file or directory'),
+        # the whole name, however long: a shortened name would not say which file
+        ([LONG_MISSING], "", f'cannot read "{LONG_MISSING}": No such file or directory'),
         ([WORK], "", "Is a directory"),
         (["a.txt", "b.txt"], "", 'more than one input file: "a.txt" and "b.txt"'),
         (["--svg", os.path.join(WORK, "no-such-dir", "x.svg")], WHALE, 'cannot write "'),
