@@ -5,18 +5,12 @@ if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "The benchmarks need GMP (gmpxx) for the exact contender")
 endif()
 
-# The prototype kernels take about a minute to compile (straight-line code from the tables).
-option(SUBMOMENTS_BENCH_PROTOTYPES "Include the prototype contraction kernels in the benchmarks" ON)
-
 add_executable(submoments-bench
   floor.cpp
   subdivided_polygon.cpp
   submoments_moments.cpp
   submoments_mass.cpp
   exact.cpp)
-if(SUBMOMENTS_BENCH_PROTOTYPES)
-  target_sources(submoments-bench PRIVATE prototypes.cpp)
-endif()
 target_link_libraries(submoments-bench PRIVATE submoments::rational benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)
 

@@ -261,9 +261,9 @@ void check_quadrature_against_table(const std::vector<test::point>& curve) {
     double quadrature[dt::moment_count(D)] = {};
     double table_magnitude = 0;
     double quadrature_magnitude = 0;
-    dt::contract<dt::double_table<Scheme>, D>(local, curve.size(), table, table_magnitude);
+    dt::contract_scheme<Scheme, D, dt::kernel::table>(local, curve.size(), table, table_magnitude);
     dt::contract_scheme<Scheme, D>(local, curve.size(), quadrature, quadrature_magnitude);
-    CHECK(quadrature_magnitude == table_magnitude);
+    CHECK(std::fabs(quadrature_magnitude - table_magnitude) <= 1e-14 * table_magnitude);
     double radius = 0;
     for (const auto& p : curve) radius = std::max({radius, std::fabs(p[0]), std::fabs(p[1])});
     for (int d = 0; d <= D; ++d)
@@ -287,6 +287,47 @@ TEST_CASE("moments: the quadrature of the B-spline schemes equals the table cont
                 check_quadrature_against_table<S, 2>(curve);
                 check_quadrature_against_table<S, 3>(curve);
             }
+        });
+    }
+}
+
+// The kernels for each instruction set the CPU has (baseline, AVX2, AVX-512) agree: same
+// lanes or not, fused multiply-adds or not, each within the rounding bound of the others.
+template <class Scheme, int D>
+void check_instruction_sets(const std::vector<test::point>& curve) {
+    namespace dt = sm::detail;
+    const auto local = [&](std::size_t i) { return curve[i]; };
+    double base[dt::moment_count(D)] = {};
+    double base_magnitude = 0;
+    dt::contract_scheme<Scheme, D>(local, curve.size(), base, base_magnitude, dt::isa::baseline);
+    double radius = 0;
+    for (const auto& p : curve) radius = std::max({radius, std::fabs(p[0]), std::fabs(p[1])});
+    for (dt::isa level : {dt::isa::avx2, dt::isa::avx512}) {
+        if (level > dt::detected_isa()) continue;
+        double wide[dt::moment_count(D)] = {};
+        double wide_magnitude = 0;
+        dt::contract_scheme<Scheme, D>(local, curve.size(), wide, wide_magnitude, level);
+        CHECK(std::fabs(wide_magnitude - base_magnitude) <= 1e-14 * base_magnitude);
+        for (int d = 0; d <= D; ++d)
+            for (int q = 0; q <= d; ++q) {
+                const int mu = dt::moment_index(d - q, q);
+                const double scale = (std::fabs(base[0]) + base_magnitude) * std::pow(radius, d);
+                CAPTURE(Scheme::name, D, curve.size(), static_cast<int>(level), d - q, q, base[mu], wide[mu]);
+                CHECK(std::fabs(wide[mu] - base[mu]) <= 1e-13 * scale);
+            }
+    }
+}
+
+TEST_CASE("moments: the kernels of every instruction set agree") {
+    INFO("this CPU's widest: " << static_cast<int>(sm::detail::detected_isa()) << " (0 baseline, 1 AVX2, 2 AVX-512)");
+    std::mt19937_64 rng(20261214);
+    for (std::size_t n : {1, 2, 3, 5, 7, 31, 255, 256, 257, 1031}) {
+        const auto curve = test::translated(test::random_star(rng, n), 0.3, -0.2);
+        sm::for_each_scheme([&](auto scheme) {
+            using S = decltype(scheme);
+            check_instruction_sets<S, 0>(curve);
+            check_instruction_sets<S, 2>(curve);
+            if constexpr (S::max_degree >= 3) check_instruction_sets<S, 3>(curve);
         });
     }
 }

@@ -1,73 +1,90 @@
 #pragma once
 // The frame shared by the floating-point kernels: the closed curve is copied chunk by chunk
 // into one stack buffer (x then y, structure of arrays, the wrap-around unrolled), so a facet
-// reads its m points as plain array elements and L consecutive facets side by side as "lanes".
-// Lanes have their own accumulators, so the compiler vectorises across facets without
-// reassociating any sum (no fast-math); they are summed in a fixed order once per chunk.
+// reads its m points as plain array elements, and a block of consecutive facets reads each of
+// them as one vector load. Past the chunk's points the buffer holds zeros, so that the last,
+// partial block reads finite values (its extra lanes are discarded).
 
 #include <cstddef>
 #include <type_traits>
 #include <utility>
 
+#include "simd.hpp"
+
 namespace submoments::detail {
 
-inline constexpr int frame_chunk = 256;  // facets per chunk: the buffer stays in L1
+SUBMOMENTS_VECTOR_CODE_BEGIN
 
-/// Coordinates of one chunk: x[i] = frame[i], y[i] = frame[y_start + i], i < count + m - 1.
-template <class C, int m>
+inline constexpr int frame_chunk = 256;  // facets per chunk: the buffer stays in L1
+inline constexpr int frame_block_max = 8;  // the widest block of facets a kernel reads at once
+
+/// Coordinates of one chunk: x[i] = data[i], y[i] = data[y_start + i], i < count + m - 1.
+template <int m>
 struct chunk_frame {
-    static constexpr int y_start = frame_chunk + m - 1;
-    alignas(64) C data[2 * y_start];
+    static constexpr int y_start = frame_chunk + m - 1 + frame_block_max;
+    alignas(64) double data[2 * y_start];
 };
 
-/// Calls body(frame, count) for consecutive chunks of `count` facets each; `local(i)` gives the
-/// point i (relative to the reference point), and indices wrap modulo n.
-template <int m, class C, class Local, class Body>
-void for_each_chunk(const Local& local, std::size_t n, Body&& body) {
-    chunk_frame<C, m> frame;
-    constexpr int ys = chunk_frame<C, m>::y_start;
-    for (std::size_t start = 0; start < n; start += frame_chunk) {
-        const std::size_t rest = n - start;
-        const int count = static_cast<int>(rest < std::size_t(frame_chunk) ? rest : std::size_t(frame_chunk));
-        const int size = count + m - 1;
-        if (start + static_cast<std::size_t>(size) <= n) {  // no wrap-around: a plain loop
-            for (int j = 0; j < size; ++j) {
-                const auto p = local(start + static_cast<std::size_t>(j));
-                frame.data[j] = p[0];
-                frame.data[ys + j] = p[1];
-            }
-        } else {
-            std::size_t i = start;
-            for (int j = 0; j < size; ++j) {
-                const auto p = local(i);
-                frame.data[j] = p[0];
-                frame.data[ys + j] = p[1];
-                if (++i == n) i = 0;
-            }
+/// Copies the points start .. start + count + m - 2 (indices wrap modulo n) of `local(i)`
+/// (relative to the reference point) into the frame, zeros after them.
+template <int m, class Local>
+SUBMOMENTS_KERNEL_INLINE void fill_frame(chunk_frame<m>& frame, const Local& local, std::size_t n,
+                                              std::size_t start, int count) {
+    constexpr int ys = chunk_frame<m>::y_start;
+    const int size = count + m - 1;
+    if (start + static_cast<std::size_t>(size) <= n) {  // no wrap-around: a plain loop
+        for (int j = 0; j < size; ++j) {
+            const auto p = local(start + static_cast<std::size_t>(j));
+            frame.data[j] = p[0];
+            frame.data[ys + j] = p[1];
         }
-        body(frame.data, count);
+    } else {
+        std::size_t i = start;
+        for (int j = 0; j < size; ++j) {
+            const auto p = local(i);
+            frame.data[j] = p[0];
+            frame.data[ys + j] = p[1];
+            if (++i == n) i = 0;
+        }
+    }
+    if (count < frame_chunk) {  // the last chunk: its partial block reads the padding
+        for (int j = size; j < ys; ++j) frame.data[j] = frame.data[ys + j] = 0;
     }
 }
 
-/// Calls f(std::integral_constant<int, i>{}) for i = 0 .. N-1: a loop unrolled by the language,
-/// so that the loop around it is a single basic block the loop vectoriser accepts.
-template <int N, class F, int... i>
-[[gnu::always_inline]] inline void static_for_impl(F&& f, std::integer_sequence<int, i...>) {
-    (f(std::integral_constant<int, i>{}), ...);
-}
-template <int N, class F>
-[[gnu::always_inline]] inline void static_for(F&& f) {
-    static_for_impl<N>(f, std::make_integer_sequence<int, N>{});
+/// Whether the first `size` x and y of the frame are finite: v - v is 0 for finite v and NaN
+/// otherwise, summed in W lanes (a single running sum would be a chain of dependent adds).
+template <class V, int m>
+SUBMOMENTS_KERNEL_INLINE bool frame_finite(const chunk_frame<m>& frame, int size) {
+    constexpr int W = lanes_of<V>;
+    constexpr int ys = chunk_frame<m>::y_start;
+    V probe{};
+    int j = 0;
+    for (; j + W <= size; j += W) {
+        V x;
+        V y;
+        load(x, frame.data + j);
+        load(y, frame.data + ys + j);
+        probe += (x - x) + (y - y);
+    }
+    double tail = 0;
+    for (; j < size; ++j) tail += (frame.data[j] - frame.data[j]) + (frame.data[ys + j] - frame.data[ys + j]);
+    double lanes[W];
+    store(probe, lanes);
+    for (int k = 0; k < W; ++k) tail += lanes[k];
+    return tail == 0;
 }
 
-/// Sum of L lanes in a fixed pairwise order (L a power of two).
-template <int L, class C>
-inline C sum_lanes(const C (&a)[L]) {
-    C v[L];
+/// Sum of L values in a fixed pairwise order (L a power of two).
+template <int L>
+SUBMOMENTS_KERNEL_INLINE double sum_lanes(const double (&a)[L]) {
+    double v[L];
     for (int j = 0; j < L; ++j) v[j] = a[j];
     for (int width = L / 2; width >= 1; width /= 2)
         for (int j = 0; j < width; ++j) v[j] += v[j + width];
     return v[0];
 }
+
+SUBMOMENTS_VECTOR_CODE_END
 
 }  // namespace submoments::detail

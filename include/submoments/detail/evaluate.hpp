@@ -16,10 +16,6 @@
 
 namespace submoments::detail {
 
-/// The double table of a scheme (schemes.hpp binds one per tag).
-template <class Scheme>
-struct double_table;
-
 /// Raw moments about a reference point r near the curve, in the arithmetic type C.
 template <class C, int D>
 struct local_moments {
@@ -42,9 +38,9 @@ struct evaluator {
     static constexpr bool supported = false;
 };
 
-/// float, double, long double. Float is computed in double: the tables' coefficients are
-/// doubles, and the error then stays at the rounding of the results. long double is computed
-/// in long double with those double coefficients, so it is only double-accurate.
+/// float, double, long double. The contraction is in double: the tables' coefficients are
+/// doubles, so float's error stays at the rounding of its results, and long double (whose
+/// reference point and shift are in long double) is only double-accurate.
 template <class T>
 struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
     static constexpr bool supported = true;
@@ -58,50 +54,26 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             r.state = status::no_points;
             return r;
         }
-        // One pass checks the input and finds the mean of the control points, the reference:
-        // coordinates relative to it are small, so translation costs no precision.
-        // Four partial sums (fixed order) keep the pass from being one long chain of additions.
-        const compute x0 = points.x(0);
-        const compute y0 = points.y(0);
-        compute sx[4] = {};
-        compute sy[4] = {};
-        bool finite = true;
-        std::size_t k = 0;
-        for (; k + 4 <= n; k += 4) {
-            for (std::size_t j = 0; j < 4; ++j) {
-                const compute x = points.x(k + j);
-                const compute y = points.y(k + j);
-                finite &= std::isfinite(x) & std::isfinite(y);
-                sx[j] += x - x0;
-                sy[j] += y - y0;
-            }
-        }
-        for (; k < n; ++k) {
-            const compute x = points.x(k);
-            const compute y = points.y(k);
-            finite &= std::isfinite(x) & std::isfinite(y);
-            sx[0] += x - x0;
-            sy[0] += y - y0;
-        }
-        if (!finite) {
+        // The reference is the first control point: coordinates relative to it are at most the
+        // curve's diameter, so translation costs no precision. The contraction checks that
+        // every shifted coordinate is finite as it copies them, in the same single pass.
+        const compute rx = points.x(0);
+        const compute ry = points.y(0);
+        r.ref_x = rx;
+        r.ref_y = ry;
+        const auto shifted = [&](std::size_t i) SUBMOMENTS_INLINE_LAMBDA {
+            return std::array<double, 2>{static_cast<double>(compute(points.x(i)) - rx),
+                                         static_cast<double>(compute(points.y(i)) - ry)};
+        };
+        double raw[moment_count(D)] = {};
+        double magnitude = 0;
+        if (!contract_scheme<Scheme, D>(shifted, n, raw, magnitude)) {
             r.state = status::non_finite_input;
             return r;
         }
-        r.ref_x = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(n);
-        r.ref_y = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(n);
-        if (!std::isfinite(r.ref_x) || !std::isfinite(r.ref_y)) {  // only for coordinates near overflow
-            r.ref_x = x0;
-            r.ref_y = y0;
-        }
-        const compute rx = r.ref_x;
-        const compute ry = r.ref_y;
-        const auto shifted = [&](std::size_t i) {
-            return std::array<compute, 2>{compute(points.x(i)) - rx, compute(points.y(i)) - ry};
-        };
-        compute magnitude = 0;
-        contract_scheme<Scheme, D>(shifted, n, r.m, magnitude);
-        for (const compute& v : r.m) {
-            if (!std::isfinite(v)) r.state = status::non_finite_input;
+        for (int mu = 0; mu < moment_count(D); ++mu) {
+            r.m[mu] = raw[mu];
+            if (!std::isfinite(raw[mu])) r.state = status::non_finite_input;  // overflow
         }
         r.area_tolerance = area_tolerance<Scheme>(magnitude);
         return r;
@@ -118,8 +90,8 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
     static compute area_tolerance(compute magnitude) {
         using table = double_table<Scheme>;
         const auto terms = static_cast<compute>(table::term_begin[1] - table::term_begin[0]);
-        const compute eps = std::numeric_limits<compute>::epsilon();
-        const compute bound = (terms + 4) * eps + compute(std::numeric_limits<double>::epsilon()) +
+        const compute eps = std::numeric_limits<double>::epsilon();  // the contraction's
+        const compute bound = (terms + 4) * eps + eps +
                               2 * compute(std::numeric_limits<T>::epsilon());
         return bound * magnitude;
     }

@@ -12,8 +12,11 @@
 #include "../schemes.hpp"
 #include "chunk_frame.hpp"
 #include "moment_index.hpp"
+#include "simd.hpp"
 
 namespace submoments::detail {
+
+SUBMOMENTS_VECTOR_CODE_BEGIN
 
 /// The B-spline order m of a scheme whose facets are uniform B-spline pieces, else 0.
 template <class Scheme>
@@ -98,59 +101,36 @@ private:
     }
 };
 
-/// Adds w X^{p+1} Y^q Y' at node g to out[moment_index(p, q)][f] for the chunk's facets f:
-/// facets are the innermost loop (vectorised, no reduction), y at frame + y_start.
-template <int m, int D, int y_start, class C>
-inline void gauss_node(const C* frame, int count, const gauss_rule<m, gauss_nodes(m, D), C>& rule, int g,
-                       C (*out)[frame_chunk]) {
-    C b[m];
-    C db[m];
-    for (int i = 0; i < m; ++i) b[i] = rule.b[g][i], db[i] = rule.db[g][i];
-    const C w = rule.w[g];
-    const C* x = frame;
-    const C* y = frame + y_start;
-    for (int f = 0; f < count; ++f) {
-        C X = b[0] * x[f];
-        C Y = b[0] * y[f];
-        C V = db[0] * y[f];
-        static_for<m - 1>([&](auto j) {
-            constexpr int i = decltype(j)::value + 1;
-            X += b[i] * x[f + i];
-            Y += b[i] * y[f + i];
-            V += db[i] * y[f + i];
-        });
-        C xp = w * V * X;  // w X^{p+1} Y'
-        static_for<D + 1>([&](auto pc) {
-            constexpr int p = decltype(pc)::value;
-            C term = xp;
-            static_for<D + 1 - p>([&](auto qc) {
-                constexpr int q = decltype(qc)::value;
-                out[moment_index(p, q)][f] += term;
+/// Adds, for every node, w X^{p+1} Y^q Y' to the block's M_{p,q}, p + q >= 1 (without the
+/// 1/(p+1), which the caller applies to the sum; M_{0,0} comes from the table). x is at
+/// frame, y at frame + y_start, both advanced to the block's first facet.
+template <int m, int D, int y_start, class V, int moments>
+SUBMOMENTS_KERNEL_INLINE void gauss_block(const double* frame, const gauss_rule<m, gauss_nodes(m, D), double>& rule,
+                                               V (&sums)[moments]) {
+    V x[m];
+    V y[m];
+    for (int i = 0; i < m; ++i) load(x[i], frame + i), load(y[i], frame + y_start + i);
+    for (int g = 0; g < gauss_nodes(m, D); ++g) {
+        V X = rule.b[g][0] * x[0];
+        V Y = rule.b[g][0] * y[0];
+        V dY = rule.db[g][0] * y[0];
+        for (int i = 1; i < m; ++i) {
+            X += rule.b[g][i] * x[i];
+            Y += rule.b[g][i] * y[i];
+            dY += rule.db[g][i] * y[i];
+        }
+        V xp = rule.w[g] * dY * X;  // w X^{p+1} Y'
+        for (int p = 0; p <= D; ++p) {
+            V term = xp;
+            for (int q = 0; p + q <= D; ++q) {
+                if (p + q > 0) sums[moment_index(p, q)] += term;
                 term *= Y;
-            });
+            }
             xp *= X;
-        });
+        }
     }
 }
 
-/// The chunk's raw moments M_{p,q} (including the 1/(p+1)) into sums; lanes of L facets.
-template <int m, int D, int L, int y_start, class C>
-void gauss_chunk(const C* frame, int count, C (&sums)[moment_count(D)]) {
-    static_assert(frame_chunk % L == 0, "whole lane groups per chunk");
-    const auto& rule = gauss_rule<m, gauss_nodes(m, D), C>::get();
-    alignas(64) C out[moment_count(D)][frame_chunk];
-    const int lanes_end = (count + L - 1) / L * L;  // zero only what is summed (small n: latency)
-    for (int mu = 0; mu < moment_count(D); ++mu)
-        for (int f = 0; f < lanes_end; ++f) out[mu][f] = 0;
-    for (int g = 0; g < gauss_nodes(m, D); ++g) gauss_node<m, D, y_start>(frame, count, rule, g, out);
-    for (int p = 0; p <= D; ++p)
-        for (int q = 0; p + q <= D; ++q) {
-            C* o = out[moment_index(p, q)];
-            C v[L] = {};
-            for (int f = 0; f < count; f += L)
-                for (int j = 0; j < L; ++j) v[j] += o[f + j];
-            sums[moment_index(p, q)] = sum_lanes<L>(v) / C(p + 1);
-        }
-}
+SUBMOMENTS_VECTOR_CODE_END
 
 }  // namespace submoments::detail
