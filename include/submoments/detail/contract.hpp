@@ -63,63 +63,85 @@ inline constexpr bool uses_quadrature = Kernel == kernel::fastest && bspline_ord
 template <class Scheme, int D>
 using rule_of = gauss_rule<double_table<Scheme>::support, gauss_nodes(double_table<Scheme>::support, D), double>;
 
-/// Adds the block of facets at `frame` to `sums`: M_{0,0} and its magnitude from the table,
-/// higher degrees from the table or by quadrature (without its 1/(p+1)).
-template <class Scheme, int D, kernel Kernel, class V, class Rule>
-SUBMOMENTS_KERNEL_INLINE void add_block(const double* frame, block_sums<V, moment_count(D)>& sums,
-                                             const Rule* rule) {
-    using table = double_table<Scheme>;
-    constexpr int m = table::support;
-    if constexpr (uses_quadrature<Scheme, D, Kernel>) {
-        static_assert(bspline_order<Scheme> == m, "a B-spline facet has m control points");
-        table_moment<table, 0, 0>(frame, sums);
-        gauss_block<m, D, chunk_frame<m>::y_start>(frame, *rule, sums.moment);
-    } else {
-        (void)rule;
-        table_block<table, D>(frame, sums);
-    }
-}
-
-/// What a chunk adds: each moment (in the order of moment_index, the quadrature's without its
-/// 1/(p+1)) and, last, M_{0,0}'s magnitude.
-template <int D>
-struct chunk_sums {
-    double value[moment_count(D) + 1];
+/// What a chunk kernel adds: the moments it computes, in the order of moment_index (the
+/// quadrature's without its 1/(p+1)), and M_{0,0}'s magnitude.
+struct chunk_result {
+    double moment[moment_count(3)] = {};
+    double area_magnitude = 0;
 };
 
-/// The moments of one chunk of `count` facets, on blocks of one vector of type V (one hardware
-/// vector: with more, the m leaf vectors no longer fit in the registers); the lanes are summed
-/// in a fixed order.
-template <class Scheme, int D, kernel Kernel, class V>
-SUBMOMENTS_KERNEL_INLINE chunk_sums<D> chunk_moments(const chunk_frame<double_table<Scheme>::support>& frame,
-                                                          int count) {
-    constexpr int count_of_moments = moment_count(D);
+/// The blocks of one chunk of `count` facets, one vector of type V each (one hardware vector:
+/// with more, the m leaf vectors no longer fit in the registers): add_block(frame, sums) adds a
+/// block; the lanes are summed in a fixed order into `r`, moments first .. M - 1.
+template <class V, int M, int first, class AddBlock>
+SUBMOMENTS_KERNEL_INLINE void sum_blocks(const double* frame, int count, const AddBlock& add_block, chunk_result& r) {
     constexpr int B = lanes_of<V>;
     static_assert(B <= frame_block_max && frame_chunk % B == 0, "whole blocks per chunk, within the padding");
-    const rule_of<Scheme, D>* rule = nullptr;
-    if constexpr (uses_quadrature<Scheme, D, Kernel>) rule = &rule_of<Scheme, D>::get();
-    block_sums<V, count_of_moments> sums;
+    block_sums<V, M> sums;
     int f = 0;
-    for (; f + B <= count; f += B) add_block<Scheme, D, Kernel>(frame.data + f, sums, rule);
+    for (; f + B <= count; f += B) add_block(frame + f, sums);
     // Lanes of the chunk: sums after whole blocks, then the partial block's first lanes.
-    alignas(64) double lanes[count_of_moments + 1][B];
-    for (int mu = 0; mu < count_of_moments; ++mu) store(sums.moment[mu], lanes[mu]);
-    store(sums.area_magnitude, lanes[count_of_moments]);
+    alignas(64) double lanes[M + 1][B];
+    for (int mu = 0; mu < M; ++mu) store(sums.moment[mu], lanes[mu]);
+    store(sums.area_magnitude, lanes[M]);
     if (f < count) {
-        block_sums<V, count_of_moments> part;
-        add_block<Scheme, D, Kernel>(frame.data + f, part, rule);
+        block_sums<V, M> part;
+        add_block(frame + f, part);
         alignas(64) double values[B];
-        for (int mu = 0; mu <= count_of_moments; ++mu) {
-            store(mu < count_of_moments ? part.moment[mu] : part.area_magnitude, values);
+        for (int mu = first; mu <= M; ++mu) {
+            store(mu < M ? part.moment[mu] : part.area_magnitude, values);
             for (int j = 0; j < count - f; ++j) lanes[mu][j] += values[j];
         }
     }
-    chunk_sums<D> r;
-    for (int mu = 0; mu <= count_of_moments; ++mu) r.value[mu] = sum_lanes<B>(lanes[mu]);
-    return r;
+    for (int mu = first; mu < M; ++mu) r.moment[mu] = sum_lanes<B>(lanes[mu]);
+    if (first == 0) r.area_magnitude = sum_lanes<B>(lanes[M]);
 }
 
-// The chunk kernel for each instruction set: compiled once per scheme, degree and kernel,
+/// The jobs of a chunk kernel: the table's moments of one degree d (M_{0,0} with its
+/// magnitude for d = 0), or for a B-spline scheme M_{0,0} from the table and the moments of
+/// degree 1 .. D by quadrature. A kernel per degree, not per D: moments<S, 2> and
+/// moments<S, 3> share the kernels of degrees 0, 1 and 2.
+template <int d>
+struct table_degree {
+    static constexpr int degree = d;
+};
+template <int D>
+struct quadrature_to {
+    static constexpr int degree = D;
+};
+template <class Job>
+inline constexpr bool is_table_degree = false;
+template <int d>
+inline constexpr bool is_table_degree<table_degree<d>> = true;
+
+template <class Scheme, class Job, class V>
+SUBMOMENTS_KERNEL_INLINE void run_job(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+                                      chunk_result& r) {
+    using table = double_table<Scheme>;
+    constexpr int m = table::support;
+    if constexpr (is_table_degree<Job>) {
+        constexpr int d = Job::degree;
+        sum_blocks<V, moment_count(d), table_program::first_moment(d)>(
+            frame.data, count,
+            [](const double* block, block_sums<V, moment_count(d)>& sums) SUBMOMENTS_INLINE_LAMBDA {
+                table_block<table, d>(block, sums);
+            },
+            r);
+    } else {
+        constexpr int D = Job::degree;
+        static_assert(bspline_order<Scheme> == m, "a B-spline facet has m control points");
+        const auto& rule = rule_of<Scheme, D>::get();
+        sum_blocks<V, moment_count(D), 0>(
+            frame.data, count,
+            [&](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
+                table_moment<table, 0, 0>(block, sums);
+                gauss_block<m, D, chunk_frame<m>::y_start>(block, rule, sums.moment);
+            },
+            r);
+    }
+}
+
+// The chunk kernel of each job for each instruction set: compiled once per scheme and job,
 // whatever the points' type (never inlined into the loops below, which are compiled per type).
 #if SUBMOMENTS_VECTOR_EXTENSION
 using baseline_vector = vec2d;  // SSE2 on x86-64, NEON on AArch64
@@ -127,33 +149,51 @@ using baseline_vector = vec2d;  // SSE2 on x86-64, NEON on AArch64
 using baseline_vector = double;
 #endif
 
-template <class Scheme, int D, kernel Kernel>
-[[gnu::noinline]] chunk_sums<D> chunk_baseline(const chunk_frame<double_table<Scheme>::support>& frame, int count) {
-    return chunk_moments<Scheme, D, Kernel, baseline_vector>(frame, count);
+template <class Scheme, class Job>
+[[gnu::noinline]] void job_baseline(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+                                    chunk_result& r) {
+    run_job<Scheme, Job, baseline_vector>(frame, count, r);
 }
 
 #if SUBMOMENTS_X86_DISPATCH
-template <class Scheme, int D, kernel Kernel>
-[[gnu::target("avx2,fma"), gnu::noinline]] chunk_sums<D> chunk_avx2(
-    const chunk_frame<double_table<Scheme>::support>& frame, int count) {
-    return chunk_moments<Scheme, D, Kernel, vec4d>(frame, count);
+template <class Scheme, class Job>
+[[gnu::target("avx2,fma"), gnu::noinline]] void job_avx2(const chunk_frame<double_table<Scheme>::support>& frame,
+                                                         int count, chunk_result& r) {
+    run_job<Scheme, Job, vec4d>(frame, count, r);
 }
 
-template <class Scheme, int D, kernel Kernel>
-[[gnu::target("avx512f,avx512dq,avx2,fma"), gnu::noinline]] chunk_sums<D> chunk_avx512(
-    const chunk_frame<double_table<Scheme>::support>& frame, int count) {
-    return chunk_moments<Scheme, D, Kernel, vec8d>(frame, count);
+template <class Scheme, class Job>
+[[gnu::target("avx512f,avx512dq,avx2,fma"), gnu::noinline]] void job_avx512(
+    const chunk_frame<double_table<Scheme>::support>& frame, int count, chunk_result& r) {
+    run_job<Scheme, Job, vec8d>(frame, count, r);
 }
 #endif
 
-template <int D, int m>
-using chunk_kernel = chunk_sums<D> (*)(const chunk_frame<m>&, int);
+template <class Scheme, class Job, isa Level>
+SUBMOMENTS_KERNEL_INLINE void call_job(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+                                       chunk_result& r) {
+#if SUBMOMENTS_X86_DISPATCH
+    if constexpr (Level == isa::avx512) return job_avx512<Scheme, Job>(frame, count, r);
+    if constexpr (Level == isa::avx2) return job_avx2<Scheme, Job>(frame, count, r);
+#endif
+    job_baseline<Scheme, Job>(frame, count, r);
+}
 
-/// The loop over chunks: copy, check, call the chunk kernel, sum the chunks with compensation.
-template <class Scheme, int D, kernel Kernel, class V, class Local>
+template <class Scheme, int D, kernel Kernel, isa Level, int... d>
+SUBMOMENTS_KERNEL_INLINE void chunk_jobs(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+                                         chunk_result& r, std::integer_sequence<int, d...>) {
+    if constexpr (uses_quadrature<Scheme, D, Kernel>) {
+        call_job<Scheme, quadrature_to<D>, Level>(frame, count, r);
+    } else {
+        (call_job<Scheme, table_degree<d>, Level>(frame, count, r), ...);
+    }
+}
+
+/// The loop over chunks: copy, check, run the chunk kernels, sum the chunks with compensation.
+template <class Scheme, int D, kernel Kernel, isa Level, class V, class Local>
 SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n, double (&out)[moment_count(D)],
-                                                   double& area_magnitude,
-                                                   chunk_kernel<D, double_table<Scheme>::support> chunk) {
+                                              double& area_magnitude) {
+    static_assert(D <= 3, "chunk_result holds the moments through degree 3");
     constexpr int m = double_table<Scheme>::support;
     constexpr int count_of_moments = moment_count(D);
     constexpr bool quadrature = uses_quadrature<Scheme, D, Kernel>;
@@ -164,8 +204,10 @@ SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n,
         const int count = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
         fill_frame(frame, local, n, start, count);
         if (!frame_finite<V>(frame, count + m - 1)) return false;
-        const chunk_sums<D> sums = chunk(frame, count);
-        for (int mu = 0; mu <= count_of_moments; ++mu) total[mu].add(sums.value[mu]);
+        chunk_result r;
+        chunk_jobs<Scheme, D, Kernel, Level>(frame, count, r, std::make_integer_sequence<int, D + 1>{});
+        for (int mu = 0; mu < count_of_moments; ++mu) total[mu].add(r.moment[mu]);
+        total[count_of_moments].add(r.area_magnitude);
     }
     for (int p = 0; p <= D; ++p)
         for (int q = 0; p + q <= D; ++q) {
@@ -181,14 +223,14 @@ SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n,
 template <class Scheme, int D, kernel Kernel, class Local>
 [[gnu::target("avx2,fma")]] bool contract_avx2(const Local& local, std::size_t n, double (&out)[moment_count(D)],
                                                double& area_magnitude) {
-    return contract_chunks<Scheme, D, Kernel, vec4d>(local, n, out, area_magnitude, chunk_avx2<Scheme, D, Kernel>);
+    return contract_chunks<Scheme, D, Kernel, isa::avx2, vec4d>(local, n, out, area_magnitude);
 }
 
 template <class Scheme, int D, kernel Kernel, class Local>
 [[gnu::target("avx512f,avx512dq,avx2,fma")]] bool contract_avx512(const Local& local, std::size_t n,
                                                                   double (&out)[moment_count(D)],
                                                                   double& area_magnitude) {
-    return contract_chunks<Scheme, D, Kernel, vec8d>(local, n, out, area_magnitude, chunk_avx512<Scheme, D, Kernel>);
+    return contract_chunks<Scheme, D, Kernel, isa::avx512, vec8d>(local, n, out, area_magnitude);
 }
 #endif
 
@@ -208,8 +250,7 @@ bool contract_scheme(const Local& local, std::size_t n, double (&out)[moment_cou
 #else
     (void)level;
 #endif
-    return contract_chunks<Scheme, D, Kernel, baseline_vector>(local, n, out, area_magnitude,
-                                                               chunk_baseline<Scheme, D, Kernel>);
+    return contract_chunks<Scheme, D, Kernel, isa::baseline, baseline_vector>(local, n, out, area_magnitude);
 }
 
 SUBMOMENTS_VECTOR_CODE_END

@@ -9,11 +9,13 @@
 // (first leaf, count) with zero coefficients for the few gaps: a term is then one coefficient
 // and one load at a fixed distance from the previous one, no index to look up.
 //
-// A block is one vector of W consecutive facets (W may be wider than the hardware's vectors:
-// the compiler splits the operations); facet f's value of a factor at offset o is frame[f + o],
-// so the block reads a factor as one vector load. Every facet has its own lane,
-// nothing is reassociated: the compiler needs no fast-math, and the lanes are summed in a
-// fixed order once per chunk.
+// A block is one vector of W consecutive facets; facet f's value of a factor at offset o is
+// frame[f + o], so the block reads a factor as one vector load. The m leaf vectors y[0 .. m-1]
+// of a block are loaded once and, since each run's first leaf and length are template
+// arguments, stay in registers for all its groups. Every facet has its own lane, nothing is
+// reassociated: the compiler needs no fast-math, and the lanes are summed in a fixed order once
+// per chunk. Templates over index packs, not loops, make the indices constant: the compilers
+// unroll loops only after they have decided which arrays live in registers.
 
 #include <cmath>
 #include <cstddef>
@@ -27,17 +29,6 @@
 namespace submoments::detail {
 
 SUBMOMENTS_VECTOR_CODE_BEGIN
-
-// A loop over groups stays a loop: unrolled, with every index a constant, the compiler keeps
-// the frame values that many groups share in registers, spills most of them, and takes
-// minutes to compile a scheme.
-#if defined(__clang__)
-#define SUBMOMENTS_NO_UNROLL _Pragma("nounroll")
-#elif defined(__GNUC__)
-#define SUBMOMENTS_NO_UNROLL _Pragma("GCC unroll 1")
-#else
-#define SUBMOMENTS_NO_UNROLL
-#endif
 
 namespace table_program {
 
@@ -55,10 +46,13 @@ constexpr bool same_prefix(std::size_t a, std::size_t b, int width) {
     return true;
 }
 
-/// Calls f(first term, end) for each group of the moments of degree <= D, in table order.
+/// The first moment of degree d in the order of moment_index.
+constexpr int first_moment(int d) { return d == 0 ? 0 : moment_count(d - 1); }
+
+/// Calls f(mu, first term, end) for each group of the moments of degree D, in table order.
 template <class Table, int D, class F>
 constexpr void for_each_group(F&& f) {
-    for (int mu = 0; mu < moment_count(D); ++mu) {
+    for (int mu = first_moment(D); mu < moment_count(D); ++mu) {
         const int width = degree_of(mu) + 2;
         std::size_t begin = Table::term_begin[mu];
         for (std::size_t t = begin + 1; t <= Table::term_begin[mu + 1]; ++t) {
@@ -95,7 +89,8 @@ struct prefix {
     std::uint16_t factor[D + 1] = {};
 };
 
-/// The groups of each moment sorted by their first leaf e and their number of leaves c, so
+/// The program of the moments of degree D: their groups sorted by first leaf e and number of
+/// leaves c (and by moment), so
 /// that the kernel runs each (e, c) as its own loop with both constant: the leaves are then
 /// the same few vectors for every group, kept in registers, each group's coefficients follow
 /// the previous group's, and no loop over leaves mispredicts its exit once per group (as one
@@ -240,8 +235,8 @@ SUBMOMENTS_KERNEL_INLINE void add_all_runs(const double* frame, const V* y, cons
      ...);
 }
 
-/// Adds the groups of moment mu of the program for degree D to the block at `frame` (already
-/// advanced to its first facet).
+/// Adds the groups of moment mu (of degree D) to the block at `frame` (already advanced to its
+/// first facet).
 template <class Table, int D, int mu, class V, int M>
 SUBMOMENTS_KERNEL_INLINE void table_moment(const double* frame, block_sums<V, M>& sums) {
     static_assert(M >= moment_count(D), "room for every moment");
@@ -259,16 +254,16 @@ SUBMOMENTS_KERNEL_INLINE void table_moment(const double* frame, block_sums<V, M>
     if constexpr (with_magnitude) sums.area_magnitude += acc_magnitude[0] + acc_magnitude[1];
 }
 
-template <class Table, int D, class V, int... mu>
-SUBMOMENTS_KERNEL_INLINE void table_moments(const double* frame, block_sums<V, moment_count(D)>& sums,
-                                                 std::integer_sequence<int, mu...>) {
-    (table_moment<Table, D, mu>(frame, sums), ...);
+template <class Table, int D, class V, int M, int... q>
+SUBMOMENTS_KERNEL_INLINE void table_moments(const double* frame, block_sums<V, M>& sums,
+                                            std::integer_sequence<int, q...>) {
+    (table_moment<Table, D, table_program::first_moment(D) + q>(frame, sums), ...);
 }
 
-/// Adds every group of degree <= D to the block at `frame`.
-template <class Table, int D, class V>
-SUBMOMENTS_KERNEL_INLINE void table_block(const double* frame, block_sums<V, moment_count(D)>& sums) {
-    table_moments<Table, D>(frame, sums, std::make_integer_sequence<int, moment_count(D)>{});
+/// Adds the moments of degree D to the block at `frame` (the sums of the others untouched).
+template <class Table, int D, class V, int M>
+SUBMOMENTS_KERNEL_INLINE void table_block(const double* frame, block_sums<V, M>& sums) {
+    table_moments<Table, D>(frame, sums, std::make_integer_sequence<int, D + 1>{});
 }
 
 SUBMOMENTS_VECTOR_CODE_END
