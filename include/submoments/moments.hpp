@@ -98,11 +98,11 @@ moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
 ///   a coordinate is NaN or infinite or a moment overflows T; otherwise ok. No heap allocation
 ///   for floating-point T.
 ///
-/// Floating point: the moments are computed about the first control point and shifted back
-/// with the binomial formula, so that a curve far from the origin keeps its precision. The
-/// kernels use the widest vectors the CPU has (SSE2, AVX2 or AVX-512 on x86-64, chosen at run
-/// time), so results may differ in the last bits between machines; SUBMOMENTS_NO_DISPATCH
-/// makes them the same on every x86-64 CPU.
+/// Floating point: the moments are computed about the mean of at most 64 control points (at
+/// equal strides) and shifted back with the binomial formula, so that a curve far from the
+/// origin keeps its precision. The kernels use the widest vectors the CPU has (SSE2, AVX2 or
+/// AVX-512 on x86-64, chosen at run time), so results may differ in the last bits between
+/// machines; SUBMOMENTS_NO_DISPATCH makes them the same on every x86-64 CPU.
 template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto moments(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, D>(points);

@@ -54,11 +54,27 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             r.state = status::no_points;
             return r;
         }
-        // The reference is the first control point: coordinates relative to it are at most the
-        // curve's diameter, so translation costs no precision. The contraction checks that
-        // every shifted coordinate is finite as it copies them, in the same single pass.
-        const compute rx = points.x(0);
-        const compute ry = points.y(0);
+        // The reference point: the mean of at most 64 control points at equal strides (all of
+        // them for n <= 64). Coordinates relative to it are small, so translation costs no
+        // precision, and it is near the centroid, so the central moments lose little to
+        // cancellation. A sample, not all points: the contraction's copy is then the only pass
+        // over the input, and it checks every shifted coordinate for NaN and infinity.
+        const compute x0 = points.x(0);
+        const compute y0 = points.y(0);
+        const std::size_t samples = n < 64 ? n : 64;
+        compute sx = 0;
+        compute sy = 0;
+        for (std::size_t k = 0; k < samples; ++k) {
+            const std::size_t i = k * n / samples;  // no overflow: n < 2^57 points fit in memory
+            sx += compute(points.x(i)) - x0;
+            sy += compute(points.y(i)) - y0;
+        }
+        compute rx = x0 + sx / static_cast<compute>(samples);
+        compute ry = y0 + sy / static_cast<compute>(samples);
+        if (!std::isfinite(rx) || !std::isfinite(ry)) {  // a non-finite point, or ones near overflow
+            rx = x0;
+            ry = y0;
+        }
         r.ref_x = rx;
         r.ref_y = ry;
         const auto shifted = [&](std::size_t i) SUBMOMENTS_INLINE_LAMBDA {
@@ -110,6 +126,8 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             angle = a >= c ? compute(0) : std::acos(compute(0));  // 0 or pi/2
         } else {
             angle = std::atan2(b, (a - c) / 2) / 2;
+            // atan2 gives -pi for b just below 0 with a < c: the same axis as pi/2, the range's end.
+            if (angle <= -std::acos(compute(0))) angle = std::acos(compute(0));
         }
     }
 
