@@ -182,6 +182,20 @@ TEST_CASE("moments: status of empty, non-finite and overflowing input") {
         std::vector<vec2> f = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
         f[0].x = static_cast<float>(bad);
         CHECK(sm::moments<sm::cubic_bspline, 2>(f).status() == sm::status::non_finite_input);
+        // Many points: the reference point samples 64 of them, the check must see every one,
+        // in every chunk, the last (partial) one included.
+        std::mt19937_64 rng(7);
+        const auto many = test::random_star(rng, 1000);
+        for (std::size_t at : {std::size_t(1), std::size_t(300), std::size_t(999)}) {
+            auto q = many;
+            q[at][at % 2] = bad;
+            sm::for_each_scheme([&](auto tag) {
+                using scheme = decltype(tag);
+                CAPTURE(scheme::name, at);
+                CHECK(sm::moments<scheme, 2>(q).status() == sm::status::non_finite_input);
+                CHECK(sm::mass_properties<scheme>(q).status() == sm::status::non_finite_input);
+            });
+        }
     }
     // Finite coordinates whose moments do not fit: in double, and in float only at the end.
     const std::vector<test::point> huge = {{0, 0}, {1e200, 0}, {1e200, 1e200}, {0, 1e200}};
