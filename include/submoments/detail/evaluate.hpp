@@ -62,15 +62,16 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         const compute x0 = points.x(0);
         const compute y0 = points.y(0);
         const std::size_t samples = n < 64 ? n : 64;
-        compute sx = 0;
-        compute sy = 0;
+        compute sx[4] = {};  // four partial sums in a fixed order: no single chain of additions
+        compute sy[4] = {};
         for (std::size_t k = 0; k < samples; ++k) {
-            const std::size_t i = k * n / samples;  // no overflow: n < 2^57 points fit in memory
-            sx += compute(points.x(i)) - x0;
-            sy += compute(points.y(i)) - y0;
+            // k n / 64 without a division (no overflow: n < 2^57 points fit in memory)
+            const std::size_t i = n < 64 ? k : (k * n) >> 6;
+            sx[k % 4] += compute(points.x(i)) - x0;
+            sy[k % 4] += compute(points.y(i)) - y0;
         }
-        compute rx = x0 + sx / static_cast<compute>(samples);
-        compute ry = y0 + sy / static_cast<compute>(samples);
+        compute rx = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(samples);
+        compute ry = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(samples);
         if (!std::isfinite(rx) || !std::isfinite(ry)) {  // a non-finite point, or ones near overflow
             rx = x0;
             ry = y0;
