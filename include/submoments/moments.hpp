@@ -91,8 +91,8 @@ moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
 ///   y (b2Vec2, glm::dvec2) or with accessors x() and y() (Eigen::Vector2d); or, with eigen.hpp,
 ///   a 2xN Eigen matrix or map. The curve is closed and indices wrap, so any number n >= 1 of
 ///   points is valid, repeated points too. T is float, double, long double or (with
-///   rational.hpp) mpq_class; the moments have type T. long double is accepted and computed
-///   in long double, but the tables' coefficients are doubles, so its results are only as
+///   rational.hpp) mpq_class; the moments have type T. long double is accepted (reference point
+///   and shift in long double), but the contraction is in double, so its results are only as
 ///   accurate as double's (relative error about 1e-16, not 1e-19); use mpq_class for more.
 /// @return the moments and a status: no_points when the range is empty, non_finite_input when
 ///   a coordinate is NaN or infinite or a moment overflows T; otherwise ok. No heap allocation

@@ -6,8 +6,6 @@
 // partial block reads finite values (its extra lanes are discarded).
 
 #include <cstddef>
-#include <type_traits>
-#include <utility>
 
 #include "simd.hpp"
 

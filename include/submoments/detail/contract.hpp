@@ -19,7 +19,7 @@
 
 #include <array>
 #include <cstddef>
-#include <type_traits>
+#include <utility>
 
 #include "chunk_frame.hpp"
 #include "dispatch.hpp"
@@ -61,7 +61,7 @@ inline constexpr bool uses_quadrature = Kernel == kernel::fastest && bspline_ord
 
 /// The quadrature rule of a B-spline scheme at degree D (a type only, for the others).
 template <class Scheme, int D>
-using rule_of = gauss_rule<double_table<Scheme>::support, gauss_nodes(double_table<Scheme>::support, D), double>;
+using rule_of = gauss_rule<double_table<Scheme>::support, gauss_nodes(double_table<Scheme>::support, D)>;
 
 /// What a chunk kernel adds: the moments it computes, in the order of moment_index (the
 /// quadrature's without its 1/(p+1)), and M_{0,0}'s magnitude.
@@ -82,13 +82,13 @@ SUBMOMENTS_KERNEL_INLINE void sum_blocks(const double* frame, int count, const A
     for (; f + B <= count; f += B) add_block(frame + f, sums);
     // Lanes of the chunk: sums after whole blocks, then the partial block's first lanes.
     alignas(64) double lanes[M + 1][B];
-    for (int mu = 0; mu < M; ++mu) store(sums.moment[mu], lanes[mu]);
+    for (int mu = first; mu < M; ++mu) store(sums.moment[mu], lanes[mu]);
     store(sums.area_magnitude, lanes[M]);
     if (f < count) {
         block_sums<V, M> part;
         add_block(frame + f, part);
         alignas(64) double values[B];
-        for (int mu = first; mu <= M; ++mu) {
+        for (int mu = first; mu <= (first == 0 ? M : M - 1); ++mu) {  // M: the magnitude, with M_{0,0}
             store(mu < M ? part.moment[mu] : part.area_magnitude, values);
             for (int j = 0; j < count - f; ++j) lanes[mu][j] += values[j];
         }

@@ -31,12 +31,12 @@ inline constexpr int bspline_order<cubic_bspline> = 4;
 constexpr int gauss_nodes(int m, int D) { return ((D + 1) * (m - 1) + m - 2) / 2 + 1; }
 
 /// Nodes on [0, 1], weights (summing to 1), and the basis b_i and b_i' at the nodes, computed
-/// once in long double and rounded to C.
-template <int m, int G, class C>
+/// once in long double and rounded to double.
+template <int m, int G>
 struct gauss_rule {
-    C b[G][m];
-    C db[G][m];
-    C w[G];
+    double b[G][m];
+    double db[G][m];
+    double w[G];
 
     static const gauss_rule& get() {
         static const gauss_rule rule = make();  // literal type, no heap
@@ -91,10 +91,10 @@ private:
             long double v[m];
             long double dv[m];
             basis(t, v, dv);
-            r.w[g] = static_cast<C>(1 / ((1 - z * z) * derivative * derivative));  // on [0, 1]
+            r.w[g] = static_cast<double>(1 / ((1 - z * z) * derivative * derivative));  // on [0, 1]
             for (int i = 0; i < m; ++i) {
-                r.b[g][i] = static_cast<C>(v[i]);
-                r.db[g][i] = static_cast<C>(dv[i]);
+                r.b[g][i] = static_cast<double>(v[i]);
+                r.db[g][i] = static_cast<double>(dv[i]);
             }
         }
         return r;
@@ -105,7 +105,7 @@ private:
 /// 1/(p+1), which the caller applies to the sum; M_{0,0} comes from the table). x is at
 /// frame, y at frame + y_start, both advanced to the block's first facet.
 template <int m, int D, int y_start, class V, int moments>
-SUBMOMENTS_KERNEL_INLINE void gauss_block(const double* frame, const gauss_rule<m, gauss_nodes(m, D), double>& rule,
+SUBMOMENTS_KERNEL_INLINE void gauss_block(const double* frame, const gauss_rule<m, gauss_nodes(m, D)>& rule,
                                                V (&sums)[moments]) {
     V x[m];
     V y[m];

@@ -130,7 +130,7 @@ struct program {
         std::size_t placed[keys]{};
         for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
             const int d = degree_of(mu);
-            const int xs = d - (mu - (d == 0 ? 0 : moment_count(d - 1))) + 1;  // p + 1
+            const int xs = d - (mu - first_moment(d)) + 1;  // p + 1
             const auto& o = Table::term_offsets[begin];
             const int e = o[d + 1];
             const int c = Table::term_offsets[end - 1][d + 1] - e + 1;
