@@ -9,7 +9,7 @@
 #include <map>
 #include <vector>
 
-#include "scheme_tables.hpp"
+#include <submoments/schemes.hpp>
 
 namespace submoments_bench {
 
@@ -21,10 +21,12 @@ struct mass_summary {
     T rotational_inertia;
 };
 
+/// Moment index mu(p, q) of the tables.
+constexpr int moment_index(int p, int q) { return (p + q) * (p + q + 1) / 2 + q; }
+
 /// From raw moments m[mu(p,q)] through degree 2.
 template <class T>
 mass_summary<T> summarise(const T* m) {
-    using table::moment_index;
     const T area = m[moment_index(0, 0)];
     const T cx = m[moment_index(1, 0)] / area, cy = m[moment_index(0, 1)] / area;
     const T mu20 = m[moment_index(2, 0)] - cx * m[moment_index(1, 0)];
@@ -32,7 +34,7 @@ mass_summary<T> summarise(const T* m) {
     return {area, {cx, cy}, mu20 + mu02};
 }
 
-/// All moments through the table's degree, in long double, by the global form of the table.
+/// All moments through the tag's degree, in long double, by the global form of its double table.
 template <class Table, class T>
 std::vector<long double> reference_moments(const std::vector<std::array<T, 2>>& points) {
     constexpr int m = Table::support;
@@ -46,7 +48,7 @@ std::vector<long double> reference_moments(const std::vector<std::array<T, 2>>& 
     std::vector<long double> result(Table::moment_count, 0.0L);
     for (int p = 0; p + 0 <= Table::max_degree; ++p) {
         for (int q = 0; p + q <= Table::max_degree; ++q) {
-            const int mu = table::moment_index(p, q);
+            const int mu = moment_index(p, q);
             const int width = p + q + 2;
             long double sum = 0;
             for (std::size_t k = 0; k < n; ++k) {

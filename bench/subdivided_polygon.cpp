@@ -12,7 +12,7 @@
 #include "plain_subdivision.hpp"
 #include "reference.hpp"
 #include "registry.hpp"
-#include "scheme_tables.hpp"
+#include <submoments/schemes.hpp>
 
 namespace submoments_bench {
 namespace {
@@ -79,8 +79,8 @@ void register_scheme(Table) {
 }
 
 const registrar subdivided_polygon_benchmarks([] {
-    table::for_each([](auto scheme) { register_scheme<decltype(scheme), double>(scheme); });
-    table::for_each([](auto scheme) { register_scheme<decltype(scheme), float>(scheme); });
+    submoments::for_each_scheme([](auto scheme) { register_scheme<decltype(scheme), double>(scheme); });
+    submoments::for_each_scheme([](auto scheme) { register_scheme<decltype(scheme), float>(scheme); });
 });
 
 }  // namespace

@@ -7,12 +7,11 @@
 #include "curves.hpp"
 #include "reference.hpp"
 #include "registry.hpp"
-#include "scheme_tables.hpp"
 
 namespace submoments_bench {
 namespace {
 
-template <class Scheme, class Table, class T>
+template <class Scheme, class T>
 void register_scheme() {
     for (std::size_t n : curve_sizes) {
         add(bench_name("mass_properties", "scheme", Scheme::name.data(), "T", type_name<T>(), "n", n), n,
@@ -27,7 +26,7 @@ void register_scheme() {
                     state.SkipWithError(submoments::describe(r.status()));
                     return;
                 }
-                state.counters["err"] = static_cast<double>(mass_error(*r, reference_mass<Table>(points), diameter(points)));
+                state.counters["err"] = static_cast<double>(mass_error(*r, reference_mass<Scheme>(points), diameter(points)));
             });
     }
 }
@@ -36,7 +35,7 @@ template <class T>
 void register_type() {
     submoments::for_each_scheme([](auto tag) {
         using scheme = decltype(tag);
-        register_scheme<scheme, typename table::of_tag<scheme>::type, T>();
+        register_scheme<scheme, T>();
     });
 }
 

@@ -26,9 +26,7 @@ endif()
 set(SUBMOMENTS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/submoments
   CACHE STRING "Where the submoments package configuration is installed")
 
-# The headers, without the per-facet tensors (test data only).
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "*_tensor.hpp" EXCLUDE)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS submoments EXPORT submoments-targets)
 install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
 

@@ -1,36 +1,18 @@
 #include "emit.hpp"
 
-#include <cmath>
+#include <submoments/detail/nearest_double.hpp>
+#include <submoments/version.hpp>
+
 #include <cstdio>
 #include <map>
 #include <sstream>
 
 namespace generator {
 
-double nearest_double(const mpq_class& q) {
-    if (q == 0) return 0.0;
-    const bool negative = q < 0;
-    const mpz_class num = abs(q.get_num()), den = q.get_den();
-    // Scale by 2^k so that the integer quotient has exactly 53 bits, then round the remainder.
-    long k = 53 - static_cast<long>(mpz_sizeinbase(num.get_mpz_t(), 2)) + static_cast<long>(mpz_sizeinbase(den.get_mpz_t(), 2));
-    mpz_class quotient, remainder, divisor;
-    for (;;) {
-        mpz_class scaled = num;
-        divisor = den;
-        if (k >= 0) mpz_mul_2exp(scaled.get_mpz_t(), scaled.get_mpz_t(), static_cast<unsigned long>(k));
-        else mpz_mul_2exp(divisor.get_mpz_t(), divisor.get_mpz_t(), static_cast<unsigned long>(-k));
-        mpz_fdiv_qr(quotient.get_mpz_t(), remainder.get_mpz_t(), scaled.get_mpz_t(), divisor.get_mpz_t());
-        const std::size_t bits = mpz_sizeinbase(quotient.get_mpz_t(), 2);
-        if (bits == 53) break;
-        k += bits < 53 ? 1 : -1;
-    }
-    const int order = cmp(mpz_class(2 * remainder), divisor);
-    if (order > 0 || (order == 0 && mpz_odd_p(quotient.get_mpz_t()))) quotient += 1;
-    const double magnitude = std::ldexp(quotient.get_d(), static_cast<int>(-k));  // quotient <= 2^53: exact
-    return negative ? -magnitude : magnitude;
-}
-
 namespace {
+
+using submoments::solver::global_table;
+using submoments::solver::solved_scheme;
 
 /// Distinct big integers, as 64-bit limbs, least significant first.
 class number_pool {
@@ -50,34 +32,36 @@ public:
         return id;
     }
 
-    void write(std::ostream& out) const {
-        out << "// Big integers: number i has the magnitude limbs[number_begin[i] .. number_begin[i + 1])\n"
-               "// (64-bit limbs, least significant first; zero has none) and is negative when\n"
-               "// number_negative[i].\n";
-        out << "inline constexpr std::size_t number_count = " << negative_.size() << ";\n";
-        out << "inline constexpr std::uint64_t limbs[" << std::max<std::size_t>(limbs_.size(), 1) << "] = {";
+    void write(std::ostream& out, const char* indent) const {
+        out << indent << "// Big integers: number i has the magnitude limbs[number_begin[i] .. number_begin[i + 1])\n"
+            << indent << "// (64-bit limbs, least significant first; zero has none) and is negative when\n"
+            << indent << "// number_negative[i].\n";
+        out << indent << "static constexpr std::size_t number_count = " << negative_.size() << ";\n";
+        out << indent << "static constexpr std::uint64_t limbs[" << std::max<std::size_t>(limbs_.size(), 1) << "] = {";
         for (std::size_t i = 0; i < limbs_.size(); ++i) {
             char text[24];
             std::snprintf(text, sizeof text, "0x%llx", static_cast<unsigned long long>(limbs_[i]));
-            out << (i % 6 == 0 ? "\n    " : " ") << text << ",";
+            out << (i % 6 == 0 ? std::string("\n    ") + indent : std::string(" ")) << text << ",";
         }
         if (limbs_.empty()) out << "0";
-        out << "\n};\n";
-        write_list(out, "std::uint32_t", "number_begin", begin_);
+        out << "\n" << indent << "};\n";
+        write_list(out, indent, "std::uint32_t", "number_begin", begin_);
         std::vector<std::size_t> negative(negative_.begin(), negative_.end());
-        write_list(out, "bool", "number_negative", negative, true);
+        write_list(out, indent, "bool", "number_negative", negative, true);
     }
 
-    static void write_list(std::ostream& out, const char* type, const char* name, const std::vector<std::size_t>& values,
-                           bool as_bool = false) {
-        out << "inline constexpr " << type << " " << name << "[" << values.size() << "] = {";
+    static void write_list(std::ostream& out, const char* indent, const char* type, const std::string& name,
+                           const std::vector<std::size_t>& values, bool as_bool = false) {
+        out << indent << "static constexpr " << type << " " << name << "[" << std::max<std::size_t>(values.size(), 1)
+            << "] = {";
         for (std::size_t i = 0; i < values.size(); ++i) {
-            out << (i % 16 == 0 ? "\n    " : " ");
+            out << (i % 16 == 0 ? std::string("\n    ") + indent : std::string(" "));
             if (as_bool) out << (values[i] ? "true" : "false");
             else out << values[i];
             out << ",";
         }
-        out << "\n};\n";
+        if (values.empty()) out << "0";
+        out << "\n" << indent << "};\n";
     }
 
 private:
@@ -87,56 +71,27 @@ private:
     std::vector<bool> negative_;
 };
 
-std::string banner(const scheme_spec& scheme, const char* what) {
+std::string mask_text(const std::vector<mpq_class>& mask) {
+    std::string text;
+    for (std::size_t j = 0; j < mask.size(); ++j) text += (j ? ", " : "") + mask[j].get_str();
+    return text;
+}
+
+std::string banner(const scheme_spec& scheme, const solved_scheme& solved, const char* what) {
     std::ostringstream out;
-    out << "// Generated by submoments-generate (generator/ in the submoments sources). Do not edit.\n"
-           "// Regenerate every table with: cmake --build <build> --target submoments-regenerate\n"
-           "// or one scheme with: submoments-generate --scheme "
-        << scheme.stem << " --out include/submoments/tables\n//\n"
-        << "// " << what << " of the " << scheme.stem << " scheme";
+    out << "// Generated by submoments-generate " << SUBMOMENTS_VERSION_MAJOR << "." << SUBMOMENTS_VERSION_MINOR << "."
+        << SUBMOMENTS_VERSION_PATCH << " (generator/ in the submoments sources). Do not edit.\n"
+        << "//\n// " << what << " of " << scheme.space << "::" << scheme.stem;
     if (!scheme.tension.empty()) out << " at tension " << scheme.tension;
-    out << ", mask a_0 .. a_" << scheme.support() << " = (";
-    for (std::size_t j = 0; j < scheme.mask.size(); ++j) out << (j ? ", " : "") << scheme.mask[j].get_str();
-    out << ").\n";
+    out << ", mask a_0 .. a_" << solved.support() << " = (" << mask_text(solved.mask) << ").\n";
     return out.str();
 }
 
-/// The terms of every moment in the contract's order: mu(p,q) = (p+q)(p+q+1)/2 + q.
-struct flat_terms {
-    std::vector<std::size_t> begin{0};
-    std::vector<std::vector<std::uint8_t>> offsets;
-    std::vector<const mpz_class*> numerators;
-    std::vector<int> degree;
-};
-
-flat_terms flatten(const std::vector<degree_forms>& forms) {
-    flat_terms t;
-    for (const degree_forms& f : forms)
-        for (int q = 0; q <= f.degree; ++q) {
-            for (const auto& [offsets, numerator] : f.moments[static_cast<std::size_t>(f.degree - q)]) {
-                t.offsets.push_back(offsets);
-                t.numerators.push_back(&numerator);
-                t.degree.push_back(f.degree);
-            }
-            t.begin.push_back(t.offsets.size());
-        }
-    return t;
-}
-
-void write_terms_layout(std::ostream& out, const flat_terms& t, int width) {
-    out << "inline constexpr std::size_t term_count = " << t.offsets.size() << ";\n";
-    number_pool::write_list(out, "std::uint32_t", "term_begin", t.begin);
-    out << "inline constexpr std::uint8_t term_offsets[term_count][term_width] = {";
-    for (std::size_t i = 0; i < t.offsets.size(); ++i) {
-        out << (i % 6 == 0 ? "\n    " : " ") << "{";
-        for (int s = 0; s < width; ++s)
-            out << (s ? ", " : "") << (s < static_cast<int>(t.offsets[i].size()) ? int(t.offsets[i][static_cast<std::size_t>(s)]) : 0);
-        out << "},";
-    }
-    out << "\n};\n";
-}
+std::string open_namespace(const scheme_spec& scheme) { return "namespace " + scheme.space + " {\n\n"; }
+std::string close_namespace(const scheme_spec& scheme) { return "\n}  // namespace " + scheme.space + "\n"; }
 
 const char* global_form_doc =
+    "//\n"
     "// The global form, free of the per-facet gauge. With n control points (x[k], y[k]),\n"
     "// indices taken mod n (any n >= 1), and o = term_offsets[t]:\n"
     "//   M_{p,q} = sum_{k=0}^{n-1} sum_{t=term_begin[mu]}^{term_begin[mu+1]-1} c_t\n"
@@ -146,110 +101,181 @@ const char* global_form_doc =
     "// term is 0, slots past p+q+2 are 0; terms are sorted by their offsets. The factor\n"
     "// 1/(p+1) of the paper is inside c_t. Counter-clockwise curves have positive area.\n";
 
-void write_common(std::ostream& out, const scheme_spec& scheme, int max_degree) {
-    out << "inline constexpr int support = " << scheme.support() << ";  // control points per facet (m)\n";
-    out << "inline constexpr int max_degree = " << max_degree << ";\n";
-    out << "inline constexpr int moment_count = (max_degree + 1) * (max_degree + 2) / 2;\n";
-    out << "inline constexpr int term_width = max_degree + 2;\n";
+void write_layout(std::ostream& out, const global_table& t) {
+    out << "    static constexpr std::size_t term_count = " << t.term_count() << ";\n";
+    std::vector<std::size_t> begin(t.term_begin.begin(), t.term_begin.end());
+    number_pool::write_list(out, "    ", "std::uint32_t", "term_begin", begin);
+    out << "    static constexpr std::uint8_t term_offsets[term_count][term_width] = {";
+    const std::size_t width = static_cast<std::size_t>(t.width());
+    for (std::size_t i = 0; i < t.term_count(); ++i) {
+        out << (i % 6 == 0 ? "\n        " : " ") << "{";
+        for (std::size_t s = 0; s < width; ++s) out << (s ? ", " : "") << int(t.term_offsets[i * width + s]);
+        out << "},";
+    }
+    out << "\n    };\n";
 }
 
 }  // namespace
 
-scheme_headers emit_headers(const scheme_spec& scheme, const std::vector<degree_forms>& forms) {
-    const int max_degree = forms.back().degree;
-    const flat_terms terms = flatten(forms);
-    scheme_headers h;
-    {
-        std::ostringstream out;
-        out << banner(scheme, "Moment coefficients in double") << "//\n" << global_form_doc
-            << "// Each c_t is term_coefficients[t], the double nearest to the exact rational in\n"
-               "// " << scheme.stem << "_exact.hpp (ties to even), written as a hex-float literal.\n\n"
-            << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n"
-            << "namespace submoments::tables::" << scheme.stem << " {\n\n";
-        write_common(out, scheme, max_degree);
-        mpz_class mask_denominator = 1;
-        for (const auto& a : scheme.mask)
-            mpz_lcm(mask_denominator.get_mpz_t(), mask_denominator.get_mpz_t(), a.get_den().get_mpz_t());
-        out << "// Subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.\n";
-        out << "inline constexpr std::int64_t mask_numerators[support + 1] = {";
-        for (std::size_t j = 0; j < scheme.mask.size(); ++j)
-            out << (j ? ", " : "") << mpz_class(scheme.mask[j] * mask_denominator).get_str();
-        out << "};\ninline constexpr std::int64_t mask_denominator = " << mask_denominator.get_str() << ";\n";
-        out << "inline constexpr char tension[] = \"" << scheme.tension << "\";"
-            << (scheme.tension.empty() ? "  // the scheme has no tension parameter" : "  // the tension parameter omega")
-            << "\n\n";
-        write_terms_layout(out, terms, max_degree + 2);
-        out << "inline constexpr double term_coefficients[term_count] = {";
-        for (std::size_t i = 0; i < terms.offsets.size(); ++i) {
-            const mpq_class c(*terms.numerators[i], forms[static_cast<std::size_t>(terms.degree[i])].moment_denominator);
-            char text[40];
-            std::snprintf(text, sizeof text, "%a", nearest_double(mpq_class(c)));
-            out << (i % 4 == 0 ? "\n    " : " ") << text << ",";
-        }
-        out << "\n};\n\n}  // namespace submoments::tables::" << scheme.stem << "\n";
-        h.tables = out.str();
+std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
+    const global_table t = submoments::solver::lay_out(solved.forms, solved.support());
+    std::ostringstream out;
+    out << banner(scheme, solved, "The scheme tag and its moment coefficients in double") << global_form_doc
+        << "// Each c_t is term_coefficients[t], the double nearest to the exact rational in\n"
+           "// "
+        << scheme.stem << "_exact.hpp (ties to even), written as a hex-float literal.\n\n"
+        << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n#include <string_view>\n\n" << open_namespace(scheme);
+    mpz_class mask_denominator = 1;
+    for (const auto& a : solved.mask)
+        mpz_lcm(mask_denominator.get_mpz_t(), mask_denominator.get_mpz_t(), a.get_den().get_mpz_t());
+    out << "/// " << scheme.description;
+    if (!scheme.tension.empty()) out << ", tension " << scheme.tension;
+    out << ", m = " << solved.support() << ".\n";
+    out << "struct " << scheme.stem << " {\n";
+    out << "    static constexpr std::string_view name = \"" << scheme.name << "\";\n";
+    out << "    static constexpr std::string_view tension = \"" << scheme.tension << "\";"
+        << (scheme.tension.empty() ? "  // no tension parameter" : "") << "\n";
+    out << "    static constexpr int support = " << solved.support() << ";  // control points per facet (m)\n";
+    out << "    static constexpr int max_degree = " << t.max_degree << ";\n";
+    out << "    // m when the facets are uniform B-spline pieces of order m, else 0\n";
+    out << "    static constexpr int bspline_order = " << submoments::bspline_order(solved.mask) << ";\n";
+    out << "    // the SUBMOMENTS_VERSION this was generated for; the evaluators check it\n";
+    out << "    static constexpr long generated_for_version = " << SUBMOMENTS_VERSION << ";\n";
+    out << "    static constexpr int moment_count = (max_degree + 1) * (max_degree + 2) / 2;\n";
+    out << "    static constexpr int term_width = max_degree + 2;\n";
+    out << "    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m\n";
+    out << "    static constexpr std::int64_t mask_numerators[support + 1] = {";
+    for (std::size_t j = 0; j < solved.mask.size(); ++j)
+        out << (j ? ", " : "") << mpz_class(solved.mask[j] * mask_denominator).get_str();
+    out << "};\n    static constexpr std::int64_t mask_denominator = " << mask_denominator.get_str() << ";\n";
+    write_layout(out, t);
+    out << "    static constexpr double term_coefficients[term_count] = {";
+    for (std::size_t i = 0; i < t.term_count(); ++i) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%a", submoments::detail::nearest_double(t.coefficient(i)));
+        out << (i % 4 == 0 ? "\n        " : " ") << text << ",";
     }
-    {
-        std::ostringstream out, body;
-        number_pool pool;
-        out << banner(scheme, "Exact moment coefficients") << "//\n" << global_form_doc
-            << "// Here c_t = number(term_numerator[t]) / number(degree_denominator[p+q]).\n\n"
-            << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n"
-            << "namespace submoments::tables::" << scheme.stem << "_exact {\n\n";
-        write_common(body, scheme, max_degree);
-        write_terms_layout(body, terms, max_degree + 2);
-        std::vector<std::size_t> numerators, denominators;
-        for (const mpz_class* n : terms.numerators) numerators.push_back(pool.add(*n));
-        for (const auto& f : forms) denominators.push_back(pool.add(f.moment_denominator));
-        number_pool::write_list(body, "std::uint32_t", "term_numerator", numerators);
-        number_pool::write_list(body, "std::uint32_t", "degree_denominator", denominators);
-        pool.write(out);
-        out << "\n" << body.str() << "\n}  // namespace submoments::tables::" << scheme.stem << "_exact\n";
-        h.exact = out.str();
+    out << "\n    };\n";
+    out << "    /// The exact coefficients, for mpq_class points: in " << scheme.stem << "_exact.hpp.\n";
+    out << "    struct exact;\n};\n" << close_namespace(scheme);
+    return out.str();
+}
+
+std::string exact_header(const scheme_spec& scheme, const solved_scheme& solved) {
+    const global_table t = submoments::solver::lay_out(solved.forms, solved.support());
+    std::ostringstream out, body;
+    number_pool pool;
+    out << banner(scheme, solved, "Exact moment coefficients")
+        << "//\n// The global form of " << scheme.stem << ".hpp, with c_t = number(term_numerator[t]) /\n"
+        << "// number(degree_denominator[p+q]) exactly.\n\n"
+        << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"" << scheme.stem << ".hpp\"\n\n"
+        << open_namespace(scheme) << "struct " << scheme.stem << "::exact {\n";
+    std::vector<std::size_t> numerators, denominators;
+    for (const mpz_class& n : t.numerator) numerators.push_back(pool.add(n));
+    for (const mpz_class& d : t.denominator) denominators.push_back(pool.add(d));
+    number_pool::write_list(body, "    ", "std::uint32_t", "term_numerator", numerators);
+    number_pool::write_list(body, "    ", "std::uint32_t", "degree_denominator", denominators);
+    pool.write(out, "    ");
+    out << body.str() << "};\n" << close_namespace(scheme);
+    return out.str();
+}
+
+std::string tensor_header(const scheme_spec& scheme, const solved_scheme& solved) {
+    std::ostringstream out, body;
+    number_pool pool;
+    out << banner(scheme, solved, "Per-facet tensors (test data)") << "//\n"
+        << "// The paper's tensor A^(d), with M_{p,q}(facet) = 1/(p+1) sum A_{i_1..i_{d+2}}\n"
+           "//   x_{i_1} .. x_{i_{p+1}} y_{i_{p+2}} .. y_{i_{d+2}}   (the last index carries the derivative),\n"
+           "// and its gauge direction X^(d) (invariant, zero on every closed curve). A is in the gauge\n"
+           "// where it vanishes at gauge_index[d], the lexicographically first full index at which\n"
+           "// X is nonzero; X is scaled to be -1 there. Both are symmetric in their first d+1 indices\n"
+           "// and stored for i_1 <= .. <= i_{d+1} only, 0-based, in lexicographic order of\n"
+           "// (i_1, .., i_{d+1}, i_{d+2}): entry e of degree d is tensor_begin[d] + its rank.\n"
+           "// A entry = number(tensor_numerator[e]) / number(tensor_denominator[d]); X likewise.\n\n"
+        << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n#include <string_view>\n\n"
+        << "namespace submoments_tensors {\n\nstruct " << scheme.stem << " {\n";
+    const int max_degree = solved.forms.back().degree;
+    body << "    static constexpr std::string_view name = \"" << scheme.name << "\";\n";
+    body << "    static constexpr int support = " << solved.support() << ";\n";
+    body << "    static constexpr int max_degree = " << max_degree << ";\n";
+    std::vector<std::size_t> begin{0}, a, x, a_den, x_den;
+    for (const auto& f : solved.forms) {
+        for (const auto& n : f.tensor.numerators) a.push_back(pool.add(n));
+        for (const auto& n : f.gauge.numerators) x.push_back(pool.add(n));
+        a_den.push_back(pool.add(f.tensor.denominator));
+        x_den.push_back(pool.add(f.gauge.denominator));
+        begin.push_back(a.size());
     }
-    {
-        std::ostringstream out, body;
-        number_pool pool;
-        out << banner(scheme, "Per-facet tensors") << "//\n"
-            << "// The paper's tensor A^(d), with M_{p,q}(facet) = 1/(p+1) sum A_{i_1..i_{d+2}}\n"
-               "//   x_{i_1} .. x_{i_{p+1}} y_{i_{p+2}} .. y_{i_{d+2}}   (the last index carries the derivative),\n"
-               "// and its gauge direction X^(d) (invariant, zero on every closed curve). A is in the gauge\n"
-               "// where it vanishes at gauge_index[d], the lexicographically first full index at which\n"
-               "// X is nonzero; X is scaled to be -1 there. Both are symmetric in their first d+1 indices\n"
-               "// and stored for i_1 <= .. <= i_{d+1} only, 0-based, in lexicographic order of\n"
-               "// (i_1, .., i_{d+1}, i_{d+2}): entry e of degree d is tensor_begin[d] + its rank.\n"
-               "// A entry = number(tensor_numerator[e]) / number(tensor_denominator[d]); X likewise.\n\n"
-            << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n"
-            << "namespace submoments::tables::" << scheme.stem << "_tensor {\n\n";
-        body << "inline constexpr int support = " << scheme.support() << ";\n";
-        body << "inline constexpr int max_degree = " << max_degree << ";\n";
-        std::vector<std::size_t> begin{0}, a, x, a_den, x_den;
-        for (const auto& f : forms) {
-            for (const auto& n : f.tensor.numerators) a.push_back(pool.add(n));
-            for (const auto& n : f.gauge.numerators) x.push_back(pool.add(n));
-            a_den.push_back(pool.add(f.tensor.denominator));
-            x_den.push_back(pool.add(f.gauge.denominator));
-            begin.push_back(a.size());
-        }
-        number_pool::write_list(body, "std::uint32_t", "tensor_begin", begin);
-        number_pool::write_list(body, "std::uint32_t", "tensor_numerator", a);
-        number_pool::write_list(body, "std::uint32_t", "tensor_denominator", a_den);
-        number_pool::write_list(body, "std::uint32_t", "gauge_numerator", x);
-        number_pool::write_list(body, "std::uint32_t", "gauge_denominator", x_den);
-        body << "// gauge_index[d][0 .. d+1]: the full index (0-based) where A^(d) vanishes.\n";
-        body << "inline constexpr std::uint8_t gauge_index[max_degree + 1][max_degree + 2] = {";
-        for (const auto& f : forms) {
-            body << "\n    {";
-            for (int s = 0; s < max_degree + 2; ++s)
-                body << (s ? ", " : "") << (s < static_cast<int>(f.gauge_index.size()) ? f.gauge_index[static_cast<std::size_t>(s)] : 0);
-            body << "},";
-        }
-        body << "\n};\n";
-        pool.write(out);
-        out << "\n" << body.str() << "\n}  // namespace submoments::tables::" << scheme.stem << "_tensor\n";
-        h.tensor = out.str();
+    number_pool::write_list(body, "    ", "std::uint32_t", "tensor_begin", begin);
+    number_pool::write_list(body, "    ", "std::uint32_t", "tensor_numerator", a);
+    number_pool::write_list(body, "    ", "std::uint32_t", "tensor_denominator", a_den);
+    number_pool::write_list(body, "    ", "std::uint32_t", "gauge_numerator", x);
+    number_pool::write_list(body, "    ", "std::uint32_t", "gauge_denominator", x_den);
+    body << "    // gauge_index[d][0 .. d+1]: the full index (0-based) where A^(d) vanishes.\n";
+    body << "    static constexpr std::uint8_t gauge_index[max_degree + 1][max_degree + 2] = {";
+    for (const auto& f : solved.forms) {
+        body << "\n        {";
+        for (int s = 0; s < max_degree + 2; ++s)
+            body << (s ? ", " : "")
+                 << (s < static_cast<int>(f.gauge_index.size()) ? f.gauge_index[static_cast<std::size_t>(s)] : 0);
+        body << "},";
     }
-    return h;
+    body << "\n    };\n";
+    pool.write(out, "    ");
+    out << body.str() << "};\n\n}  // namespace submoments_tensors\n";
+    return out.str();
+}
+
+namespace {
+
+std::string registry_banner(const char* what) {
+    std::ostringstream out;
+    out << "// Generated by submoments-generate " << SUBMOMENTS_VERSION_MAJOR << "." << SUBMOMENTS_VERSION_MINOR << "."
+        << SUBMOMENTS_VERSION_PATCH << " (generator/ in the submoments sources). Do not edit.\n"
+        << "// Regenerate with: cmake --build <build> --target submoments-regenerate\n//\n// " << what << "\n\n"
+        << "#pragma once\n\n";
+    return out.str();
+}
+
+std::string name_list(const std::vector<scheme_spec>& schemes) {
+    std::string names;
+    for (std::size_t i = 0; i < schemes.size(); ++i) names += (i ? ", " : "") + schemes[i].stem;
+    return names;
+}
+
+}  // namespace
+
+std::string registry_header(const std::vector<scheme_spec>& schemes) {
+    std::ostringstream out;
+    out << registry_banner("The built-in schemes: their tags with double tables, and the list of them.");
+    for (const auto& s : schemes) out << "#include \"" << s.stem << ".hpp\"\n";
+    out << "\nnamespace submoments {\n\n"
+        << "/// The number of built-in schemes.\n"
+        << "inline constexpr int builtin_scheme_count = " << schemes.size() << ";\n\n"
+        << "/// Calls `f(Tag{})` once for each built-in scheme, in the order\n/// " << name_list(schemes) << ".\n"
+        << "/// Use it to reach the compile-time API from a run-time choice, e.g. with D = Tag::max_degree.\n"
+        << "template <class F>\nconstexpr void for_each_scheme(F&& f) {\n";
+    for (const auto& s : schemes) out << "    f(" << s.stem << "{});\n";
+    out << "}\n\n}  // namespace submoments\n";
+    return out.str();
+}
+
+std::string exact_registry_header(const std::vector<scheme_spec>& schemes) {
+    std::ostringstream out;
+    out << registry_banner("The exact tables of the built-in schemes.") << "#include \"builtin.hpp\"\n";
+    for (const auto& s : schemes) out << "#include \"" << s.stem << "_exact.hpp\"\n";
+    return out.str();
+}
+
+std::string tensor_registry_header(const std::vector<scheme_spec>& schemes) {
+    std::ostringstream out;
+    out << registry_banner("The per-facet tensors of the built-in schemes (test data), and the list of them.");
+    for (const auto& s : schemes) out << "#include \"" << s.stem << "_tensor.hpp\"\n";
+    out << "\nnamespace submoments_tensors {\n\n/// Calls `f(Tensors{})` for each built-in scheme, in the library's order.\n"
+        << "template <class F>\nvoid for_each_tensor(F&& f) {\n";
+    for (const auto& s : schemes) out << "    f(" << s.stem << "{});\n";
+    out << "}\n\n}  // namespace submoments_tensors\n";
+    return out.str();
 }
 
 }  // namespace generator

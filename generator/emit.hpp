@@ -1,26 +1,26 @@
 #pragma once
-// Writing the verified forms of one scheme as C++ headers: data only.
+// Writing a solved scheme as C++ headers: data only, no code.
 
-#include "forms.hpp"
 #include "schemes.hpp"
 
-#include <gmpxx.h>
+#include <submoments/solver/scheme.hpp>
 
 #include <string>
 #include <vector>
 
 namespace generator {
 
-/// The double nearest to q (ties to even); q must be zero or within the normal range.
-double nearest_double(const mpq_class& q);
+/// <stem>.hpp: the tag of the scheme with its double table.
+std::string tag_header(const scheme_spec& scheme, const submoments::solver::solved_scheme& solved);
+/// <stem>_exact.hpp: the exact coefficients, as the tag's nested struct `exact`.
+std::string exact_header(const scheme_spec& scheme, const submoments::solver::solved_scheme& solved);
+/// <stem>_tensor.hpp (test data): the per-facet tensors A and X of the paper, exact.
+std::string tensor_header(const scheme_spec& scheme, const submoments::solver::solved_scheme& solved);
 
-struct scheme_headers {
-    std::string tables;   // <stem>.hpp: the global form in double
-    std::string exact;    // <stem>_exact.hpp: the global form, exact
-    std::string tensor;   // <stem>_tensor.hpp: the per-facet tensors A and X, exact
-};
-
-/// The three headers of one scheme; `forms` holds degrees 0, 1, .. in order.
-scheme_headers emit_headers(const scheme_spec& scheme, const std::vector<degree_forms>& forms);
+/// builtin.hpp and builtin_exact.hpp: every scheme's header and for_each_scheme, in list order.
+std::string registry_header(const std::vector<scheme_spec>& schemes);
+std::string exact_registry_header(const std::vector<scheme_spec>& schemes);
+/// tensors.hpp (test data): every scheme's tensor header and a list of them.
+std::string tensor_registry_header(const std::vector<scheme_spec>& schemes);
 
 }  // namespace generator

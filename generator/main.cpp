@@ -1,9 +1,11 @@
-// submoments-generate: solves the moment forms of subdivision schemes exactly,
-// verifies them exactly, and writes them as C++ headers.
+// submoments-generate: solves the moment forms of subdivision schemes exactly (with the
+// library's solver, solver/scheme.hpp), verifies them exactly, and writes them as C++ headers.
 
 #include "emit.hpp"
-#include "forms.hpp"
 #include "schemes.hpp"
+
+#include <submoments/solver/mask.hpp>
+#include <submoments/solver/scheme.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -17,20 +19,21 @@
 namespace {
 
 const char* usage =
-    "usage: submoments-generate --out DIR [--scheme NAME]... [--degree D]\n"
-    "       submoments-generate --out DIR --mask a0,..,am --name NAME [--tension T] [--degree D]\n"
-    "Solves, verifies and writes NAME.hpp, NAME_exact.hpp and NAME_tensor.hpp for every scheme\n"
-    "(default: all built-in ones) with degrees 0 .. D (default: each scheme's own maximum).\n";
+    "usage: submoments-generate --out DIR [--tensors DIR] [--scheme NAME]... [--degree D]\n"
+    "       submoments-generate (--family NAME --tension W | --mask a0,..,am) --name NAME\n"
+    "                           --namespace NS --out DIR [--tensors DIR] [--degree D]\n"
+    "\n"
+    "The first form writes the built-in schemes (all, or those named) and the registry\n"
+    "builtin.hpp; the second one scheme of your own: DIR/NAME.hpp declares the tag NS::NAME,\n"
+    "which every evaluator takes like a built-in one, and DIR/NAME_exact.hpp its exact table\n"
+    "(for mpq_class points). --tensors also writes the paper's per-facet tensors (test data).\n"
+    "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own).\n"
+    "Families: dual-three-point, four-point, dual-c2-four-point, six-point. Weights and\n"
+    "tensions are integers or fractions such as -1/16.\n";
 
 [[noreturn]] void fail(const std::string& message) {
     std::cerr << "submoments-generate: error: " << message << "\n";
     std::exit(1);
-}
-
-std::string stem_of(std::string name) {
-    for (char& c : name)
-        if (c == '-') c = '_';
-    return name;
 }
 
 bool write_file(const std::string& path, const std::string& text) {
@@ -39,83 +42,146 @@ bool write_file(const std::string& path, const std::string& text) {
     return static_cast<bool>(out);
 }
 
-}  // namespace
+bool is_identifier(const std::string& s) {
+    if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+    for (char c : s)
+        if (!(c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'))) return false;
+    return true;
+}
 
-int main(int argc, char** argv) {
-    std::string out_dir, mask_text, name, tension;
+bool is_namespace(const std::string& s) {
+    std::size_t start = 0;
+    while (true) {
+        const auto sep = s.find("::", start);
+        if (!is_identifier(s.substr(start, sep == std::string::npos ? std::string::npos : sep - start))) return false;
+        if (sep == std::string::npos) return true;
+        start = sep + 2;
+    }
+}
+
+struct options {
+    std::string out_dir, tensor_dir, mask_text, family, tension, name, space;
     std::vector<std::string> wanted;
-    bool has_mask = false;
     int degree = -1;
+};
+
+options parse(int argc, char** argv) {
+    options o;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
             if (i + 1 >= argc) fail(arg + " needs a value\n" + usage);
             return argv[++i];
         };
-        if (arg == "--out") out_dir = value();
-        else if (arg == "--scheme") wanted.push_back(stem_of(value()));
+        if (arg == "--out") o.out_dir = value();
+        else if (arg == "--tensors") o.tensor_dir = value();
+        else if (arg == "--scheme") o.wanted.push_back(value());
+        else if (arg == "--mask") o.mask_text = value();
+        else if (arg == "--family") o.family = value();
+        else if (arg == "--tension") o.tension = value();
+        else if (arg == "--name") o.name = value();
+        else if (arg == "--namespace") o.space = value();
         else if (arg == "--degree") {
             const std::string d = value();
             if (d.size() != 1 || d[0] < '0' || d[0] > '4') fail("--degree takes 0 to 4, not \"" + d + "\"");
-            degree = d[0] - '0';
-        } else if (arg == "--mask") {
-            mask_text = value();
-            has_mask = true;
-        }
-        else if (arg == "--name") name = stem_of(value());
-        else if (arg == "--tension") tension = value();
-        else if (arg == "--help" || arg == "-h") {
+            o.degree = d[0] - '0';
+        } else if (arg == "--help" || arg == "-h") {
             std::cout << usage;
-            return 0;
+            std::exit(0);
         } else fail("unknown option \"" + arg + "\"\n" + usage);
     }
-    if (out_dir.empty()) fail(std::string("--out DIR is required\n") + usage);
+    if (o.out_dir.empty()) fail(std::string("--out DIR is required\n") + usage);
+    return o;
+}
+
+/// The one scheme of the second form, from --family/--tension or --mask.
+generator::scheme_spec custom_scheme(const options& o) {
+    if (o.name.empty()) fail("a scheme of your own needs --name");
+    std::string stem = o.name;
+    for (char& c : stem)
+        if (c == '-') c = '_';
+    if (!is_identifier(stem)) fail("--name \"" + o.name + "\" is not a C++ identifier (letters, digits, _ and -)");
+    if (o.space.empty()) fail("a scheme of your own needs --namespace (e.g. --namespace my_schemes)");
+    if (!is_namespace(o.space)) fail("--namespace \"" + o.space + "\" is not a C++ namespace name");
+    if (!o.wanted.empty()) fail("--scheme names built-in schemes; it does not combine with --mask or --family");
+    generator::scheme_spec s;
+    s.stem = stem;
+    s.name = o.name;
+    s.space = o.space;
+    s.max_degree = o.degree < 0 ? 2 : o.degree;
+    if (!o.family.empty()) {
+        if (!o.mask_text.empty()) fail("give --family and --tension, or --mask, not both");
+        const submoments::scheme_family* family = submoments::find_family(o.family);
+        if (!family) fail("unknown family \"" + o.family + "\"; the families are dual-three-point, four-point, "
+                          "dual-c2-four-point, six-point");
+        if (o.tension.empty()) fail("--family needs --tension (the default of " + o.family + " is " +
+                                    std::string(family->tension) + ")");
+        const auto omega = submoments::parse_rational(o.tension);
+        if (!omega) fail("malformed tension \"" + o.tension + "\" (want an integer or a fraction like 1/16)");
+        s.tension = omega->get_str();
+        s.mask = submoments::family_mask(o.family, *omega);
+        s.description = "The " + o.family + " scheme";
+    } else {
+        if (!o.tension.empty()) fail("--tension goes with --family");
+        const auto mask = submoments::parse_mask(o.mask_text);
+        if (!mask) fail("scheme " + o.name + ": malformed mask \"" + o.mask_text + "\" (want rationals like 1/4,3/4,3/4,1/4)");
+        s.mask = *mask;
+        s.description = "A scheme of its own";
+    }
+    const std::string problem = submoments::mask_problem(s.mask);
+    if (!problem.empty()) fail("scheme " + o.name + ": not a valid binary scheme: " + problem);
+    return s;
+}
+
+void write(const std::string& dir, const std::string& file, const std::string& text) {
+    std::error_code ignored;
+    std::filesystem::create_directories(dir, ignored);
+    if (!write_file(dir + "/" + file, text)) fail("cannot write " + dir + "/" + file);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const options o = parse(argc, argv);
+    const bool own = !o.mask_text.empty() || !o.family.empty() || !o.name.empty();
 
     std::vector<generator::scheme_spec> schemes;
-    if (has_mask) {
-        if (name.empty()) fail("--mask needs --name");
-        const auto mask = generator::parse_mask(mask_text);
-        if (!mask) fail("scheme " + name + ": malformed mask \"" + mask_text + "\" (want rationals like 1/4,3/4,3/4,1/4)");
-        const std::string problem = generator::mask_problem(*mask);
-        if (!problem.empty()) fail("scheme " + name + ": not a valid binary scheme: " + problem);
-        schemes.push_back({name, tension, *mask, degree < 0 ? 2 : degree});
+    const std::vector<generator::scheme_spec> builtin = generator::builtin_schemes();
+    if (own) {
+        schemes.push_back(custom_scheme(o));
     } else {
-        for (auto& s : generator::builtin_schemes()) {
-            bool take = wanted.empty();
-            for (const auto& w : wanted) take = take || w == s.stem;
-            if (take) schemes.push_back(s);
-        }
-        for (const auto& w : wanted) {
+        for (const auto& w : o.wanted) {
             bool known = false;
-            for (const auto& s : schemes) known = known || s.stem == w;
+            for (const auto& s : builtin) known = known || s.stem == w || s.name == w;
             if (!known) fail("unknown scheme \"" + w + "\"");
         }
-        if (degree >= 0)
-            for (auto& s : schemes) s.max_degree = degree;
+        for (auto s : builtin) {
+            bool take = o.wanted.empty();
+            for (const auto& w : o.wanted) take = take || w == s.stem || w == s.name;
+            if (o.degree >= 0) s.max_degree = o.degree;
+            if (take) schemes.push_back(s);
+        }
     }
 
     const auto start = std::chrono::steady_clock::now();
     for (const auto& scheme : schemes) {
-        std::vector<generator::degree_forms> forms;
-        try {
-            for (int d = 0; d <= scheme.max_degree; ++d) {
-                forms.push_back(generator::solve_degree(scheme, d));
-                const auto& f = forms.back();
-                std::printf("%-20s d=%d  unknowns %5zu  denominators: tensor %4zu digits, global form %4zu  %8.3f s\n",
-                            scheme.stem.c_str(), d, f.unknowns, mpz_sizeinbase(f.tensor.denominator.get_mpz_t(), 10),
-                            mpz_sizeinbase(f.moment_denominator.get_mpz_t(), 10), f.seconds);
-                std::fflush(stdout);
-            }
-        } catch (const generator::generation_error& e) {
-            fail(e.what());
+        std::string error;
+        const auto solved = submoments::solver::solve_scheme_forms(scheme.mask, scheme.max_degree, error);
+        if (!solved) fail("scheme " + scheme.name + ", " + error);
+        for (const auto& f : solved->forms) {
+            std::printf("%-20s d=%d  unknowns %5zu  denominators: tensor %4zu digits, global form %4zu  %8.3f s\n",
+                        scheme.stem.c_str(), f.degree, f.unknowns, mpz_sizeinbase(f.tensor.denominator.get_mpz_t(), 10),
+                        mpz_sizeinbase(f.moment_denominator.get_mpz_t(), 10), f.seconds);
         }
-        const generator::scheme_headers h = generator::emit_headers(scheme, forms);
-        std::error_code ignored;
-        std::filesystem::create_directories(out_dir, ignored);
-        const std::string base = out_dir + "/" + scheme.stem;
-        if (!write_file(base + ".hpp", h.tables) || !write_file(base + "_exact.hpp", h.exact) ||
-            !write_file(base + "_tensor.hpp", h.tensor))
-            fail("cannot write " + base + "*.hpp");
+        std::fflush(stdout);
+        write(o.out_dir, scheme.stem + ".hpp", generator::tag_header(scheme, *solved));
+        write(o.out_dir, scheme.stem + "_exact.hpp", generator::exact_header(scheme, *solved));
+        if (!o.tensor_dir.empty()) write(o.tensor_dir, scheme.stem + "_tensor.hpp", generator::tensor_header(scheme, *solved));
+    }
+    if (!own) {
+        write(o.out_dir, "builtin.hpp", generator::registry_header(builtin));
+        write(o.out_dir, "builtin_exact.hpp", generator::exact_registry_header(builtin));
+        if (!o.tensor_dir.empty()) write(o.tensor_dir, "tensors.hpp", generator::tensor_registry_header(builtin));
     }
     std::printf("total %.3f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return 0;

@@ -1,80 +1,66 @@
 #include "schemes.hpp"
 
-#include <sstream>
+#include <submoments/solver/mask.hpp>
+
+#include <cstdlib>
+#include <iostream>
 
 namespace generator {
 
 namespace {
 
-mpq_class q(long num, long den = 1) {
-    mpq_class r(num, den);
-    r.canonicalize();
-    return r;
+struct entry {
+    const char* stem;
+    const char* name;
+    const char* family;  // a family of solver/mask.hpp at `weights` as its tension, or nullptr
+    const char* weights; // the tension of the family, or the mask "a0,..,am"
+    int max_degree;
+    const char* description;
+};
+
+// The list. Degrees: the six-point scheme's degree 3 solves and verifies (3575 unknowns,
+// about 150 s) but its exact table would be tens of megabytes.
+constexpr entry builtin[] = {
+    {"linear", "linear", nullptr, "1/2,1,1/2", 3, "Linear B-spline: the control polygon itself"},
+    {"chaikin", "chaikin", nullptr, "1/4,3/4,3/4,1/4", 3, "Chaikin's scheme, the quadratic B-spline"},
+    {"cubic_bspline", "cubic-bspline", nullptr, "1/8,1/2,3/4,1/2,1/8", 3, "Cubic B-spline"},
+    {"dual_three_point", "dual-three-point", "dual-three-point", "1/32", 3,
+     "Dual three-point scheme (Hormann/Sabin)"},
+    {"four_point", "four-point", "four-point", "1/16", 3, "Interpolatory C1 four-point scheme"},
+    {"dual_c2_four_point", "dual-c2-four-point", "dual-c2-four-point", "1/128", 3,
+     "Dual C2 four-point scheme (Dyn/Floater/Hormann)"},
+    {"six_point", "six-point", "six-point", "1/96", 2, "Interpolatory C2 six-point scheme (Weissman)"},
+};
+
+[[noreturn]] void broken(const std::string& what) {
+    std::cerr << "submoments-generate: the built-in list is broken: " << what << "\n";
+    std::abort();
 }
 
 }  // namespace
 
 std::vector<scheme_spec> builtin_schemes() {
-    // Masks from the table of schemes in the paper's notes; ω at its default.
-    const mpq_class w3 = q(1, 32);   // dual three-point (Hormann/Sabin)
-    const mpq_class w4 = q(1, 16);   // interpolatory four-point
-    const mpq_class wc = q(1, 128);  // dual C2 four-point
-    const mpq_class w6 = q(1, 96);   // interpolatory six-point (Weissman)
-    std::vector<scheme_spec> s;
-    s.push_back({"linear", "", {q(1, 2), q(1), q(1, 2)}, 3});
-    s.push_back({"chaikin", "", {q(1, 4), q(3, 4), q(3, 4), q(1, 4)}, 3});
-    s.push_back({"cubic_bspline", "", {q(1, 8), q(4, 8), q(6, 8), q(4, 8), q(1, 8)}, 3});
-    s.push_back({"dual_three_point", "1/32",
-                 {-3 * w3, q(1, 4) - 3 * w3, q(3, 4) + 6 * w3, q(3, 4) + 6 * w3, q(1, 4) - 3 * w3, -3 * w3}, 3});
-    s.push_back({"four_point", "1/16", {-w4, q(0), q(1, 2) + w4, q(1), q(1, 2) + w4, q(0), -w4}, 3});
-    s.push_back({"dual_c2_four_point", "1/128",
-                 {-5 * wc, -7 * wc, q(1, 4) + 3 * wc, q(3, 4) + 9 * wc, q(3, 4) + 9 * wc, q(1, 4) + 3 * wc, -7 * wc,
-                  -5 * wc},
-                 3});
-    s.push_back({"six_point", "1/96",
-                 {w6, q(0), q(-1, 16) - 3 * w6, q(0), q(9, 16) + 2 * w6, q(1), q(9, 16) + 2 * w6, q(0),
-                  q(-1, 16) - 3 * w6, q(0), w6},
-                 2});
-    for (auto& scheme : s)
-        for (auto& a : scheme.mask) a.canonicalize();
-    return s;
-}
-
-std::optional<std::vector<mpq_class>> parse_mask(const std::string& text) {
-    std::vector<mpq_class> mask;
-    if (text.empty()) return mask;  // empty: mask_problem says so
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        const auto first = item.find_first_not_of(" \t");
-        const auto last = item.find_last_not_of(" \t");
-        if (first == std::string::npos) return std::nullopt;
-        item = item.substr(first, last - first + 1);
-        mpq_class value;
-        if (item.find_first_not_of("+-0123456789/") != std::string::npos || value.set_str(item, 10) != 0)
-            return std::nullopt;
-        if (value.get_den() == 0) return std::nullopt;
-        value.canonicalize();
-        mask.push_back(value);
+    std::vector<scheme_spec> schemes;
+    for (const entry& e : builtin) {
+        scheme_spec s;
+        s.stem = e.stem;
+        s.name = e.name;
+        s.space = "submoments";
+        s.description = e.description;
+        s.max_degree = e.max_degree;
+        if (e.family) {
+            const auto omega = submoments::parse_rational(e.weights);
+            if (!omega || !submoments::find_family(e.family)) broken(e.stem);
+            s.tension = e.weights;
+            s.mask = submoments::family_mask(e.family, *omega);
+        } else {
+            const auto mask = submoments::parse_mask(e.weights);
+            if (!mask) broken(e.stem);
+            s.mask = *mask;
+        }
+        schemes.push_back(std::move(s));
     }
-    return mask;
-}
-
-std::string mask_problem(const std::vector<mpq_class>& mask) {
-    if (mask.empty()) return "the mask is empty";
-    if (mask.size() < 3) return "the mask has fewer than 3 weights, so a facet would depend on fewer than 2 points";
-    mpq_class even = 0, odd = 0;
-    for (std::size_t j = 0; j < mask.size(); ++j) (j % 2 == 0 ? even : odd) += mask[j];
-    if (even + odd != 2) return "the weights sum to " + mpq_class(even + odd).get_str() + ", not 2";
-    if (even != 1 || odd != 1)
-        return "the even weights sum to " + even.get_str() + " and the odd ones to " + odd.get_str() +
-               ", not 1 each, so the scheme does not reproduce constants";
-    for (std::size_t j = 0; j < mask.size(); ++j)
-        if (mask[j] != mask[mask.size() - 1 - j])
-            return "the mask is not symmetric (a_" + std::to_string(j) + " != a_" +
-                   std::to_string(mask.size() - 1 - j) + "), and the solver relies on that symmetry";
-    if (mask.front() == 0) return "the mask starts with a zero weight; drop the zeros at both ends";
-    return "";
+    return schemes;
 }
 
 }  // namespace generator

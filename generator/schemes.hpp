@@ -1,33 +1,27 @@
 #pragma once
-// The subdivision schemes the generator knows, by their exact masks, and the
-// checks that a mask is a binary scheme the solver can handle.
+// The built-in schemes: the one list the library, the command, the benchmarks and the tests
+// take their schemes from, through the registry the generator writes (tables/builtin.hpp).
 
 #include <gmpxx.h>
 
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace generator {
 
+/// One scheme to write tables for.
 struct scheme_spec {
-    std::string stem;                // file and namespace name, e.g. "dual_three_point"
-    std::string tension;             // "1/32", or "" for a scheme without tension
-    std::vector<mpq_class> mask;     // a_0 .. a_m
-    int max_degree = 0;              // tables are written for d = 0 .. max_degree
-
-    int support() const { return static_cast<int>(mask.size()) - 1; }  // m
+    std::string stem;         ///< tag and file name, e.g. "dual_three_point"
+    std::string name;         ///< command-line name, e.g. "dual-three-point"
+    std::string space;        ///< the namespace of the tag, e.g. "submoments"
+    std::string description;  ///< one line for the tag's documentation
+    std::string tension;      ///< "1/32", or "" for a scheme without tension
+    std::vector<mpq_class> mask;  ///< a_0 .. a_m, as given (the solver trims zero ends)
+    int max_degree = 0;       ///< tables are written for d = 0 .. max_degree
 };
 
-/// The seven schemes of the library, each at its default tension.
+/// The built-in schemes, in the order the library lists them. Add a scheme here (a mask, or a
+/// family of solver/mask.hpp with its tension) and regenerate: everything else follows.
 std::vector<scheme_spec> builtin_schemes();
-
-/// Parses "1/4,3/4,3/4,1/4" into a mask; nothing on malformed text.
-std::optional<std::vector<mpq_class>> parse_mask(const std::string& text);
-
-/// Why a mask cannot be handled, or "" when it can. The solver relies on the
-/// mask being symmetric (a_j = a_{m-j}) and on m >= 2; a binary scheme's even and
-/// odd weights each sum to 1 (so all of them sum to 2).
-std::string mask_problem(const std::vector<mpq_class>& mask);
 
 }  // namespace generator

@@ -19,39 +19,9 @@
 #include "detail/evaluate.hpp"
 #include "detail/exact_contract.hpp"
 #include "submoments.hpp"
-#include "tables/chaikin_exact.hpp"
-#include "tables/cubic_bspline_exact.hpp"
-#include "tables/dual_c2_four_point_exact.hpp"
-#include "tables/dual_three_point_exact.hpp"
-#include "tables/four_point_exact.hpp"
-#include "tables/linear_exact.hpp"
-#include "tables/six_point_exact.hpp"
+#include "tables/builtin_exact.hpp"
 
 namespace submoments::detail {
-
-#define SUBMOMENTS_DETAIL_EXACT_TABLE(tag)                                             \
-    template <>                                                                        \
-    struct exact_table<tag> {                                                          \
-        static constexpr int support = tables::tag##_exact::support;                   \
-        static constexpr int max_degree = tables::tag##_exact::max_degree;             \
-        static constexpr const auto& limbs = tables::tag##_exact::limbs;               \
-        static constexpr const auto& number_begin = tables::tag##_exact::number_begin; \
-        static constexpr const auto& number_negative = tables::tag##_exact::number_negative; \
-        static constexpr const auto& term_begin = tables::tag##_exact::term_begin;     \
-        static constexpr const auto& term_offsets = tables::tag##_exact::term_offsets; \
-        static constexpr const auto& term_numerator = tables::tag##_exact::term_numerator; \
-        static constexpr const auto& degree_denominator = tables::tag##_exact::degree_denominator; \
-    };
-
-SUBMOMENTS_DETAIL_EXACT_TABLE(linear)
-SUBMOMENTS_DETAIL_EXACT_TABLE(chaikin)
-SUBMOMENTS_DETAIL_EXACT_TABLE(cubic_bspline)
-SUBMOMENTS_DETAIL_EXACT_TABLE(dual_three_point)
-SUBMOMENTS_DETAIL_EXACT_TABLE(four_point)
-SUBMOMENTS_DETAIL_EXACT_TABLE(dual_c2_four_point)
-SUBMOMENTS_DETAIL_EXACT_TABLE(six_point)
-
-#undef SUBMOMENTS_DETAIL_EXACT_TABLE
 
 /// Exact rational arithmetic: no reference point is needed, nothing can overflow.
 template <>
@@ -59,14 +29,14 @@ struct evaluator<mpq_class, void> {
     static constexpr bool supported = true;
     using compute = mpq_class;
 
-    template <class Scheme, int D, class Access>
-    static local_moments<mpq_class, D> local(const Access& points) {
+    template <int D, class Source, class Access>
+    static local_moments<mpq_class, D> local(const Source& source, const Access& points) {
         local_moments<mpq_class, D> r;
         if (points.size() == 0) {
             r.state = status::no_points;
             return r;
         }
-        contract_exact<exact_table<Scheme>, D>(points, points.size(), r.m);
+        contract_exact<D>(source.exact_form(), points, points.size(), r.m);
         return r;
     }
 

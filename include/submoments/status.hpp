@@ -21,6 +21,9 @@ enum class status {
     /// computation (collinear or coincident control points, for instance), or so small that
     /// the centroid overflows. The value is never a centroid made of rounding noise.
     zero_area,
+    /// A scheme solved at run time (custom.hpp) holds no table for this call: solving it failed
+    /// (custom_scheme::error() says why), or it was solved to a lower degree than asked for.
+    no_table,
 };
 
 /// A short English sentence that says what `s` means.
@@ -30,6 +33,7 @@ constexpr const char* describe(status s) {
         case status::no_points: return "the curve has no control points";
         case status::non_finite_input: return "a coordinate is not finite, or a moment overflows";
         case status::zero_area: return "the curve encloses zero area, so it has no centroid";
+        case status::no_table: return "the scheme has no table for this degree (it failed to solve, or was solved to a lower degree)";
     }
     return "unknown status";
 }

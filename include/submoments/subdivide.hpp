@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "detail/evaluate.hpp"
@@ -11,6 +12,42 @@
 #include "schemes.hpp"
 
 namespace submoments {
+
+namespace detail {
+
+/// One subdivision step with the mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.
+template <class Points>
+auto subdivide_with(const std::int64_t* mask_numerators, std::int64_t mask_denominator, int m, const Points& points) {
+    check_point_range<Points>();
+    using access = point_access<Points>;
+    using T = typename access::value_type;
+    check_coordinate<T>();
+    const int h = (m + 1) / 2;
+    const access p(points);
+    const std::size_t n = p.size();
+    std::vector<std::array<T, 2>> q(2 * n);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+        T x(0);
+        T y(0);
+        // h + i - j = 2 * (base + r) with base = i / 2 and r = (h + i % 2 - j) / 2.
+        const std::size_t base = i / 2;
+        for (int j = (h + static_cast<int>(i % 2)) % 2; j <= m; j += 2) {
+            if (mask_numerators[j] == 0) continue;
+            const int r = (h + static_cast<int>(i % 2) - j) / 2;  // in [-m/2, m/2]
+            // (base + r) mod n without negative intermediates.
+            const std::size_t shift = static_cast<std::size_t>(r + m) % n;
+            const std::size_t k = (base % n + shift + n - static_cast<std::size_t>(m) % n) % n;
+            // Weight 1 stays exactly 1, so interpolatory schemes keep their old points exactly.
+            const T weight = static_cast<T>(mask_numerators[j]) / static_cast<T>(mask_denominator);
+            x += weight * p.x(k);
+            y += weight * p.y(k);
+        }
+        q[i] = {x, y};
+    }
+    return q;
+}
+
+}  // namespace detail
 
 /// One subdivision step of `Scheme` on the closed control polygon `points` (as for moments()):
 /// 2n points whose limit curve is the same as that of `points`, so every moment is unchanged
@@ -26,36 +63,8 @@ namespace submoments {
 /// midpoint of edge (P[k], P[k+1]).
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto subdivide(const Points& points) {
-    detail::check_point_range<Points>();
-    using access = detail::point_access<Points>;
-    using T = typename access::value_type;
-    detail::check_coordinate<T>();
-    using table = detail::double_table<Scheme>;
-    constexpr int m = table::support;
-    constexpr int h = (m + 1) / 2;
-
-    const access p(points);
-    const std::size_t n = p.size();
-    std::vector<std::array<T, 2>> q(2 * n);
-    for (std::size_t i = 0; i < 2 * n; ++i) {
-        T x(0);
-        T y(0);
-        // h + i - j = 2 * (base + r) with base = i / 2 and r = (h + i % 2 - j) / 2.
-        const std::size_t base = i / 2;
-        for (int j = (h + static_cast<int>(i % 2)) % 2; j <= m; j += 2) {
-            if (table::mask_numerators[j] == 0) continue;
-            const int r = (h + static_cast<int>(i % 2) - j) / 2;  // in [-m/2, m/2]
-            // (base + r) mod n without negative intermediates.
-            const std::size_t shift = static_cast<std::size_t>(r + m) % n;
-            const std::size_t k = (base % n + shift + n - static_cast<std::size_t>(m) % n) % n;
-            // Weight 1 stays exactly 1, so interpolatory schemes keep their old points exactly.
-            const T weight = static_cast<T>(table::mask_numerators[j]) / static_cast<T>(table::mask_denominator);
-            x += weight * p.x(k);
-            y += weight * p.y(k);
-        }
-        q[i] = {x, y};
-    }
-    return q;
+    detail::check_scheme<Scheme>();
+    return detail::subdivide_with(Scheme::mask_numerators, Scheme::mask_denominator, Scheme::support, points);
 }
 
 /// The same for n points stored interleaved as x0, y0, x1, y1, ...

@@ -190,19 +190,31 @@ inline mpq_class segment_moment(const std::vector<std::array<polynomial, 2>>& se
 }
 
 /// The B-spline basis segments b_1 .. b_m on [0, 1] of the paper: linear (m = 2),
-/// quadratic/Chaikin (m = 3) and cubic (m = 4).
+/// quadratic/Chaikin (m = 3), cubic (m = 4) and quartic (m = 5, printed with the dual
+/// three-point scheme).
 inline std::vector<polynomial> bspline_basis(int m) {
-    const auto q = [](long a, long b) { return mpq_class(a, b); };
+    const auto q = [](long a, long b) {
+        mpq_class v(a, b);
+        v.canonicalize();
+        return v;
+    };
     switch (m) {
         case 2:  // 1 - t, t
             return {{{1, -1}}, {{0, 1}}};
         case 3:  // (1-t)^2 / 2, (1 + 2t - 2t^2) / 2, t^2 / 2
             return {{{q(1, 2), -1, q(1, 2)}}, {{q(1, 2), 1, -1}}, {{0, 0, q(1, 2)}}};
-        default:  // (1-t)^3 / 6, (4 - 6t^2 + 3t^3) / 6, (1 + 3t + 3t^2 - 3t^3) / 6, t^3 / 6
+        case 4:  // (1-t)^3 / 6, (4 - 6t^2 + 3t^3) / 6, (1 + 3t + 3t^2 - 3t^3) / 6, t^3 / 6
             return {{{q(1, 6), q(-1, 2), q(1, 2), q(-1, 6)}},
                     {{q(2, 3), 0, -1, q(1, 2)}},
                     {{q(1, 6), q(1, 2), q(1, 2), q(-1, 2)}},
                     {{0, 0, 0, q(1, 6)}}};
+        default:  // (1-t)^4, 11 - 12t - 6t^2 + 12t^3 - 4t^4, 11 + 12t - 6t^2 - 12t^3 + 6t^4,
+                  // 1 + 4t + 6t^2 + 4t^3 - 4t^4, t^4, each / 24
+            return {{{q(1, 24), q(-4, 24), q(6, 24), q(-4, 24), q(1, 24)}},
+                    {{q(11, 24), q(-12, 24), q(-6, 24), q(12, 24), q(-4, 24)}},
+                    {{q(11, 24), q(12, 24), q(-6, 24), q(-12, 24), q(6, 24)}},
+                    {{q(1, 24), q(4, 24), q(6, 24), q(4, 24), q(-4, 24)}},
+                    {{0, 0, 0, 0, q(1, 24)}}};
     }
 }
 

@@ -295,7 +295,7 @@ TEST_CASE("moments: the quadrature of the B-spline schemes equals the table cont
         const auto curve = test::translated(test::random_star(rng, n), 0.3, -0.2);
         sm::for_each_scheme([&](auto scheme) {
             using S = decltype(scheme);
-            if constexpr (sm::detail::bspline_order<S> != 0) {
+            if constexpr (S::bspline_order != 0) {
                 check_quadrature_against_table<S, 0>(curve);
                 check_quadrature_against_table<S, 1>(curve);
                 check_quadrature_against_table<S, 2>(curve);

@@ -19,6 +19,7 @@ if(TARGET submoments-generate)
       -DGENERATOR=$<TARGET_FILE:submoments-generate>
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated
       -DCHECKED_IN=${PROJECT_SOURCE_DIR}/include/submoments/tables
+      -DCHECKED_IN_TENSORS=${PROJECT_SOURCE_DIR}/tests/tables/data
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
   # Two minutes is the budget for regenerating every table; sanitizers slow the solver down.
   if(SUBMOMENTS_SANITIZE)

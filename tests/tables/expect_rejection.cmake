@@ -1,7 +1,7 @@
 # Runs the generator on MASK and expects exit status 1, EXPECTED in its message, and no table.
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
-execute_process(COMMAND "${GENERATOR}" --out "${OUT}" --mask "${MASK}" --name bad --degree 1
+execute_process(COMMAND "${GENERATOR}" --out "${OUT}" --mask "${MASK}" --name bad --namespace rejected --degree 1
                 RESULT_VARIABLE result ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT result EQUAL 1)
   message(FATAL_ERROR "expected exit status 1, got ${result}\n${out}${err}")

@@ -19,8 +19,8 @@ mpz_class global_sum(const scheme_tables& s, int p, int q, const std::vector<lon
     const int d = p + q, mu = d * (d + 1) / 2 + q;
     const std::size_t n = x.size();
     mpz_class sum = 0;
-    for (std::uint32_t t = s.exact_term_begin[mu]; t < s.exact_term_begin[mu + 1]; ++t) {
-        const std::uint8_t* o = s.exact_term_offsets + t * static_cast<std::size_t>(s.term_width);
+    for (std::uint32_t t = s.term_begin[mu]; t < s.term_begin[mu + 1]; ++t) {
+        const std::uint8_t* o = s.term_offsets + t * static_cast<std::size_t>(s.term_width);
         mpz_class over_facets = 0;
         for (std::size_t k = 0; k < n; ++k) {
             long monomial = 1;
@@ -70,18 +70,14 @@ TEST_CASE("global form: equals the per-facet tensor summed over facets, for ever
 TEST_CASE("global form: terms are normalised and sorted as the layout says", "[tables]") {
     for (const auto& s : all_schemes()) {
         INFO(s.stem);
-        REQUIRE(s.term_count == s.exact_term_count);
-        for (int mu = 0; mu <= s.moment_count(); ++mu) CHECK(s.term_begin[mu] == s.exact_term_begin[mu]);
         CHECK(s.term_begin[s.moment_count()] == s.term_count);
         int d = 0, q = 0;
         for (int mu = 0; mu < s.moment_count(); ++mu) {
             const int p = d - q;
             for (std::uint32_t t = s.term_begin[mu]; t < s.term_begin[mu + 1]; ++t) {
                 const std::uint8_t* o = s.term_offsets + t * static_cast<std::size_t>(s.term_width);
-                const std::uint8_t* e = s.exact_term_offsets + t * static_cast<std::size_t>(s.term_width);
                 int low = s.support;
                 for (int l = 0; l < s.term_width; ++l) {
-                    CHECK(o[l] == e[l]);
                     if (l < d + 2) {
                         CHECK(int(o[l]) < s.support);
                         low = std::min(low, int(o[l]));
@@ -138,8 +134,8 @@ TEST_CASE("global form: the four-point area is the formula of Warren and Weimer"
         expected[{r, 0}] = -c[r];  // x_k y_{k-r}, shifted to start at 0
     }
     std::map<std::pair<int, int>, mpq_class> stored;
-    for (std::uint32_t t = s.exact_term_begin[0]; t < s.exact_term_begin[1]; ++t) {
-        const std::uint8_t* o = s.exact_term_offsets + t * static_cast<std::size_t>(s.term_width);
+    for (std::uint32_t t = s.term_begin[0]; t < s.term_begin[1]; ++t) {
+        const std::uint8_t* o = s.term_offsets + t * static_cast<std::size_t>(s.term_width);
         stored[{o[0], o[1]}] = s.exact_coefficient(t, 0);
     }
     for (auto& e : expected) e.second.canonicalize();

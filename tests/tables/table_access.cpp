@@ -1,66 +1,80 @@
 #include "table_access.hpp"
 
-#include <submoments/tables/chaikin.hpp>
-#include <submoments/tables/chaikin_exact.hpp>
-#include <submoments/tables/chaikin_tensor.hpp>
-#include <submoments/tables/cubic_bspline.hpp>
-#include <submoments/tables/cubic_bspline_exact.hpp>
-#include <submoments/tables/cubic_bspline_tensor.hpp>
-#include <submoments/tables/dual_c2_four_point.hpp>
-#include <submoments/tables/dual_c2_four_point_exact.hpp>
-#include <submoments/tables/dual_c2_four_point_tensor.hpp>
-#include <submoments/tables/dual_three_point.hpp>
-#include <submoments/tables/dual_three_point_exact.hpp>
-#include <submoments/tables/dual_three_point_tensor.hpp>
-#include <submoments/tables/four_point.hpp>
-#include <submoments/tables/four_point_exact.hpp>
-#include <submoments/tables/four_point_tensor.hpp>
-#include <submoments/tables/linear.hpp>
-#include <submoments/tables/linear_exact.hpp>
-#include <submoments/tables/linear_tensor.hpp>
-#include <submoments/tables/six_point.hpp>
-#include <submoments/tables/six_point_exact.hpp>
-#include <submoments/tables/six_point_tensor.hpp>
+#include <submoments/detail/exact_contract.hpp>
+#include <submoments/tables/builtin_exact.hpp>
 
-#include <cstring>
+#include "data/tensors.hpp"
+
 #include <stdexcept>
 
 namespace table_test {
 
-// One entry per scheme, naming the arrays of its three headers.
-#define TABLE_TEST_SCHEME(stem)                                                                                    \
-    scheme_tables {                                                                                                \
-        #stem, submoments::tables::stem::support, submoments::tables::stem::max_degree,                            \
-            submoments::tables::stem::term_width, submoments::tables::stem::mask_numerators,                       \
-            submoments::tables::stem::mask_denominator, submoments::tables::stem::term_count,                      \
-            submoments::tables::stem::term_begin, &submoments::tables::stem::term_offsets[0][0],                   \
-            submoments::tables::stem::term_coefficients,                                                           \
-            numbers{submoments::tables::stem##_exact::limbs, submoments::tables::stem##_exact::number_begin,       \
-                    submoments::tables::stem##_exact::number_negative},                                            \
-            submoments::tables::stem##_exact::term_count, submoments::tables::stem##_exact::term_begin,            \
-            &submoments::tables::stem##_exact::term_offsets[0][0], submoments::tables::stem##_exact::term_numerator, \
-            submoments::tables::stem##_exact::degree_denominator,                                                  \
-            numbers{submoments::tables::stem##_tensor::limbs, submoments::tables::stem##_tensor::number_begin,     \
-                    submoments::tables::stem##_tensor::number_negative},                                           \
-            submoments::tables::stem##_tensor::tensor_begin, submoments::tables::stem##_tensor::tensor_numerator,  \
-            submoments::tables::stem##_tensor::tensor_denominator,                                                 \
-            submoments::tables::stem##_tensor::gauge_numerator,                                                    \
-            submoments::tables::stem##_tensor::gauge_denominator,                                                  \
-            &submoments::tables::stem##_tensor::gauge_index[0][0],                                                 \
-    }
+namespace {
+
+template <class Pool>
+numbers decoded() {
+    return {submoments::detail::decode_numbers(Pool::limbs, Pool::number_begin, Pool::number_negative,
+                                               Pool::number_count)};
+}
+
+// The arrays of a tag, its exact table and its tensors.
+template <class Tag, class Tensors>
+scheme_tables tables_of() {
+    using exact = typename Tag::exact;
+    std::string stem(Tag::name);
+    for (char& c : stem)
+        if (c == '-') c = '_';
+    return {stem,
+            Tag::support,
+            Tag::max_degree,
+            Tag::term_width,
+            Tag::mask_numerators,
+            Tag::mask_denominator,
+            Tag::term_count,
+            Tag::term_begin,
+            &Tag::term_offsets[0][0],
+            Tag::term_coefficients,
+            decoded<exact>(),
+            exact::term_numerator,
+            exact::degree_denominator,
+            decoded<Tensors>(),
+            Tensors::tensor_begin,
+            Tensors::tensor_numerator,
+            Tensors::tensor_denominator,
+            Tensors::gauge_numerator,
+            Tensors::gauge_denominator,
+            &Tensors::gauge_index[0][0]};
+}
+
+// The built-in schemes from the library's registry, each with its tensors from the tests' one
+// (both generated from the same list, in the same order).
+std::vector<scheme_tables> collect() {
+    std::vector<scheme_tables> schemes;
+    std::size_t i = 0;
+    submoments::for_each_scheme([&](auto tag) {
+        using Tag = decltype(tag);
+        std::size_t k = 0;
+        submoments_tensors::for_each_tensor([&](auto tensors) {
+            using Tensors = decltype(tensors);
+            if (k++ != i) return;
+            if (Tensors::name != Tag::name) throw std::logic_error("the tensors do not follow the registry");
+            schemes.push_back(tables_of<Tag, Tensors>());
+        });
+        ++i;
+    });
+    return schemes;
+}
+
+}  // namespace
 
 const std::vector<scheme_tables>& all_schemes() {
-    static const std::vector<scheme_tables> schemes{
-        TABLE_TEST_SCHEME(linear),           TABLE_TEST_SCHEME(chaikin),    TABLE_TEST_SCHEME(cubic_bspline),
-        TABLE_TEST_SCHEME(dual_three_point), TABLE_TEST_SCHEME(four_point), TABLE_TEST_SCHEME(dual_c2_four_point),
-        TABLE_TEST_SCHEME(six_point),
-    };
+    static const std::vector<scheme_tables> schemes = collect();
     return schemes;
 }
 
 const scheme_tables& scheme_named(const char* stem) {
     for (const auto& s : all_schemes())
-        if (std::strcmp(s.stem, stem) == 0) return s;
+        if (s.stem == stem) return s;
     throw std::invalid_argument(stem);
 }
 

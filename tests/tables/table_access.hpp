@@ -6,43 +6,34 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace table_test {
 
-/// The number pool of one generated exact header.
+/// The number pool of one generated header, decoded.
 struct numbers {
-    const std::uint64_t* limbs;
-    const std::uint32_t* begin;
-    const bool* negative;
-
-    mpz_class operator[](std::size_t i) const {
-        mpz_class v;
-        mpz_import(v.get_mpz_t(), begin[i + 1] - begin[i], -1, sizeof(std::uint64_t), 0, 0, limbs + begin[i]);
-        return negative[i] ? mpz_class(-v) : v;
-    }
+    std::vector<mpz_class> values;
+    const mpz_class& operator[](std::size_t i) const { return values[i]; }
 };
 
 struct scheme_tables {
-    const char* stem;
+    std::string stem;  // the tag's name, with _ for -
     int support;
     int max_degree;
     int term_width;
-    // <stem>.hpp
+    // <stem>.hpp: the tag
     const std::int64_t* mask_numerators;
     std::int64_t mask_denominator;
     std::size_t term_count;
     const std::uint32_t* term_begin;
     const std::uint8_t* term_offsets;  // term_count rows of term_width
     const double* term_coefficients;
-    // <stem>_exact.hpp
+    // <stem>_exact.hpp (the terms are the tag's)
     numbers exact_numbers;
-    std::size_t exact_term_count;
-    const std::uint32_t* exact_term_begin;
-    const std::uint8_t* exact_term_offsets;
     const std::uint32_t* term_numerator;
     const std::uint32_t* degree_denominator;
-    // <stem>_tensor.hpp
+    // tests/tables/data/<stem>_tensor.hpp
     numbers tensor_numbers;
     const std::uint32_t* tensor_begin;
     const std::uint32_t* tensor_numerator;

@@ -32,10 +32,6 @@ namespace submoments::detail {
 
 SUBMOMENTS_VECTOR_CODE_BEGIN
 
-/// The double table of a scheme (schemes.hpp binds one per tag).
-template <class Scheme>
-struct double_table;
-
 /// Sum with a running compensation term (Knuth's two-sum, branch free): adding many chunk
 /// totals costs about one rounding of the total instead of one per chunk.
 struct compensated_sum {
@@ -57,11 +53,11 @@ enum class kernel { fastest, table };
 
 /// Whether the moments of degree >= 1 come from quadrature.
 template <class Scheme, int D, kernel Kernel>
-inline constexpr bool uses_quadrature = Kernel == kernel::fastest && bspline_order<Scheme> != 0 && D > 0;
+inline constexpr bool uses_quadrature = Kernel == kernel::fastest && Scheme::bspline_order != 0 && D > 0;
 
 /// The quadrature rule of a B-spline scheme at degree D (a type only, for the others).
 template <class Scheme, int D>
-using rule_of = gauss_rule<double_table<Scheme>::support, gauss_nodes(double_table<Scheme>::support, D)>;
+using rule_of = gauss_rule<Scheme::support, gauss_nodes(Scheme::support, D)>;
 
 /// What a chunk kernel adds: the moments it computes, in the order of moment_index (the
 /// quadrature's without its 1/(p+1)), and M_{0,0}'s magnitude.
@@ -115,9 +111,9 @@ template <int d>
 inline constexpr bool is_table_degree<table_degree<d>> = true;
 
 template <class Scheme, class Job, class V>
-SUBMOMENTS_KERNEL_INLINE void run_job(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+SUBMOMENTS_KERNEL_INLINE void run_job(const chunk_frame<Scheme::support>& frame, int count,
                                       chunk_result& r) {
-    using table = double_table<Scheme>;
+    using table = Scheme;
     constexpr int m = table::support;
     if constexpr (is_table_degree<Job>) {
         constexpr int d = Job::degree;
@@ -129,7 +125,7 @@ SUBMOMENTS_KERNEL_INLINE void run_job(const chunk_frame<double_table<Scheme>::su
             r);
     } else {
         constexpr int D = Job::degree;
-        static_assert(bspline_order<Scheme> == m, "a B-spline facet has m control points");
+        static_assert(Scheme::bspline_order == m, "a B-spline facet has m control points");
         const auto& rule = rule_of<Scheme, D>::get();
         sum_blocks<V, moment_count(D), 0>(
             frame.data, count,
@@ -150,27 +146,27 @@ using baseline_vector = double;
 #endif
 
 template <class Scheme, class Job>
-[[gnu::noinline]] void job_baseline(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+[[gnu::noinline]] void job_baseline(const chunk_frame<Scheme::support>& frame, int count,
                                     chunk_result& r) {
     run_job<Scheme, Job, baseline_vector>(frame, count, r);
 }
 
 #if SUBMOMENTS_X86_DISPATCH
 template <class Scheme, class Job>
-[[gnu::target("avx2,fma"), gnu::noinline]] void job_avx2(const chunk_frame<double_table<Scheme>::support>& frame,
+[[gnu::target("avx2,fma"), gnu::noinline]] void job_avx2(const chunk_frame<Scheme::support>& frame,
                                                          int count, chunk_result& r) {
     run_job<Scheme, Job, vec4d>(frame, count, r);
 }
 
 template <class Scheme, class Job>
 [[gnu::target("avx512f,avx512dq,avx2,fma"), gnu::noinline]] void job_avx512(
-    const chunk_frame<double_table<Scheme>::support>& frame, int count, chunk_result& r) {
+    const chunk_frame<Scheme::support>& frame, int count, chunk_result& r) {
     run_job<Scheme, Job, vec8d>(frame, count, r);
 }
 #endif
 
 template <class Scheme, class Job, isa Level>
-SUBMOMENTS_KERNEL_INLINE void call_job(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+SUBMOMENTS_KERNEL_INLINE void call_job(const chunk_frame<Scheme::support>& frame, int count,
                                        chunk_result& r) {
 #if SUBMOMENTS_X86_DISPATCH
     if constexpr (Level == isa::avx512) return job_avx512<Scheme, Job>(frame, count, r);
@@ -180,7 +176,7 @@ SUBMOMENTS_KERNEL_INLINE void call_job(const chunk_frame<double_table<Scheme>::s
 }
 
 template <class Scheme, int D, kernel Kernel, isa Level, int... d>
-SUBMOMENTS_KERNEL_INLINE void chunk_jobs(const chunk_frame<double_table<Scheme>::support>& frame, int count,
+SUBMOMENTS_KERNEL_INLINE void chunk_jobs(const chunk_frame<Scheme::support>& frame, int count,
                                          chunk_result& r, std::integer_sequence<int, d...>) {
     if constexpr (uses_quadrature<Scheme, D, Kernel>) {
         call_job<Scheme, quadrature_to<D>, Level>(frame, count, r);
@@ -189,14 +185,27 @@ SUBMOMENTS_KERNEL_INLINE void chunk_jobs(const chunk_frame<double_table<Scheme>:
     }
 }
 
-/// The loop over chunks: copy, check, run the chunk kernels, sum the chunks with compensation.
-template <class Scheme, int D, kernel Kernel, isa Level, class V, class Local>
-SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n, double (&out)[moment_count(D)],
-                                              double& area_magnitude) {
+/// The chunk kernels of a generated tag: the jobs of chunk_jobs, for every instruction set.
+template <class Scheme, int D, kernel Kernel>
+struct tag_kernels {
+    static constexpr int support = Scheme::support;
+    /// Whether the chunk's moments of degree >= 1 still lack their factor 1/(p+1).
+    static constexpr bool quadrature = uses_quadrature<Scheme, D, Kernel>;
+    template <isa Level, class V>
+    SUBMOMENTS_KERNEL_INLINE void chunk(const chunk_frame<support>& frame, int count, chunk_result& r) const {
+        chunk_jobs<Scheme, D, Kernel, Level>(frame, count, r, std::make_integer_sequence<int, D + 1>{});
+    }
+};
+
+/// The loop over chunks: copy, check, run the chunk kernels of `kernels` (tag_kernels, or the
+/// run-time table's), sum the chunks with compensation.
+template <int D, isa Level, class V, class Kernels, class Local>
+SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Kernels& kernels, const Local& local, std::size_t n,
+                                              double (&out)[moment_count(D)], double& area_magnitude) {
     static_assert(D <= 3, "chunk_result holds the moments through degree 3");
-    constexpr int m = double_table<Scheme>::support;
+    constexpr int m = Kernels::support;
     constexpr int count_of_moments = moment_count(D);
-    constexpr bool quadrature = uses_quadrature<Scheme, D, Kernel>;
+    const bool quadrature = kernels.quadrature;
     std::array<compensated_sum, count_of_moments + 1> total{};
     chunk_frame<m> frame;
     for (std::size_t start = 0; start < n; start += frame_chunk) {
@@ -205,7 +214,7 @@ SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n,
         fill_frame(frame, local, n, start, count);
         if (!frame_finite<V>(frame, count + m - 1)) return false;
         chunk_result r;
-        chunk_jobs<Scheme, D, Kernel, Level>(frame, count, r, std::make_integer_sequence<int, D + 1>{});
+        kernels.template chunk<Level, V>(frame, count, r);
         for (int mu = 0; mu < count_of_moments; ++mu) total[mu].add(r.moment[mu]);
         total[count_of_moments].add(r.area_magnitude);
     }
@@ -220,19 +229,34 @@ SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Local& local, std::size_t n,
 
 #if SUBMOMENTS_X86_DISPATCH
 // The same loop compiled for AVX2 and AVX-512 (the copy vectorises better).
-template <class Scheme, int D, kernel Kernel, class Local>
-[[gnu::target("avx2,fma")]] bool contract_avx2(const Local& local, std::size_t n, double (&out)[moment_count(D)],
-                                               double& area_magnitude) {
-    return contract_chunks<Scheme, D, Kernel, isa::avx2, vec4d>(local, n, out, area_magnitude);
+template <int D, class Kernels, class Local>
+[[gnu::target("avx2,fma")]] bool contract_avx2(const Kernels& kernels, const Local& local, std::size_t n,
+                                               double (&out)[moment_count(D)], double& area_magnitude) {
+    return contract_chunks<D, isa::avx2, vec4d>(kernels, local, n, out, area_magnitude);
 }
 
-template <class Scheme, int D, kernel Kernel, class Local>
-[[gnu::target("avx512f,avx512dq,avx2,fma")]] bool contract_avx512(const Local& local, std::size_t n,
-                                                                  double (&out)[moment_count(D)],
+template <int D, class Kernels, class Local>
+[[gnu::target("avx512f,avx512dq,avx2,fma")]] bool contract_avx512(const Kernels& kernels, const Local& local,
+                                                                  std::size_t n, double (&out)[moment_count(D)],
                                                                   double& area_magnitude) {
-    return contract_chunks<Scheme, D, Kernel, isa::avx512, vec8d>(local, n, out, area_magnitude);
+    return contract_chunks<D, isa::avx512, vec8d>(kernels, local, n, out, area_magnitude);
 }
 #endif
+
+/// contract_scheme's loop with any chunk kernels, for the instruction set `level` (one the CPU
+/// lacks falls back to the baseline).
+template <int D, class Kernels, class Local>
+bool contract_with(const Kernels& kernels, const Local& local, std::size_t n, double (&out)[moment_count(D)],
+                   double& area_magnitude, isa level) {
+#if SUBMOMENTS_X86_DISPATCH
+    if (level > detected_isa()) level = isa::baseline;
+    if (level == isa::avx512) return contract_avx512<D>(kernels, local, n, out, area_magnitude);
+    if (level == isa::avx2) return contract_avx2<D>(kernels, local, n, out, area_magnitude);
+#else
+    (void)level;
+#endif
+    return contract_chunks<D, isa::baseline, baseline_vector>(kernels, local, n, out, area_magnitude);
+}
 
 /// Adds the raw moments M_{p,q}, p + q <= D, in the order of moment_index, of the n >= 1 points
 /// local(i) = (x, y) (indices wrap) to `out`, and to `area_magnitude` the sum over facets and
@@ -243,14 +267,7 @@ template <class Scheme, int D, kernel Kernel, class Local>
 template <class Scheme, int D, kernel Kernel = kernel::fastest, class Local>
 bool contract_scheme(const Local& local, std::size_t n, double (&out)[moment_count(D)], double& area_magnitude,
                      isa level = detected_isa()) {
-#if SUBMOMENTS_X86_DISPATCH
-    if (level > detected_isa()) level = isa::baseline;
-    if (level == isa::avx512) return contract_avx512<Scheme, D, Kernel>(local, n, out, area_magnitude);
-    if (level == isa::avx2) return contract_avx2<Scheme, D, Kernel>(local, n, out, area_magnitude);
-#else
-    (void)level;
-#endif
-    return contract_chunks<Scheme, D, Kernel, isa::baseline, baseline_vector>(local, n, out, area_magnitude);
+    return contract_with<D>(tag_kernels<Scheme, D, Kernel>{}, local, n, out, area_magnitude, level);
 }
 
 SUBMOMENTS_VECTOR_CODE_END

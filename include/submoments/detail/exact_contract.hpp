@@ -11,64 +11,85 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "moment_index.hpp"
 
 namespace submoments::detail {
 
-template <class Scheme>
-struct exact_table;
-
-/// The exact coefficients of a table as GMP integers, decoded once.
-template <class Table>
-class exact_coefficients {
-public:
-    static const exact_coefficients& get() {
-        static const exact_coefficients decoded;
-        return decoded;
+/// Big integers stored as generated: number i has the magnitude limbs[begin[i] .. begin[i + 1])
+/// (64-bit limbs, least significant first) and the sign negative[i]. The one decoder of that
+/// format, for the evaluators and the tests.
+inline std::vector<mpz_class> decode_numbers(const std::uint64_t* limbs, const std::uint32_t* begin,
+                                             const bool* negative, std::size_t count) {
+    std::vector<mpz_class> numbers(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t size = begin[i + 1] - begin[i];
+        // Least significant limb first, native byte order within a limb.
+        if (size > 0) mpz_import(numbers[i].get_mpz_t(), size, -1, sizeof(std::uint64_t), 0, 0, &limbs[begin[i]]);
+        if (negative[i]) numbers[i] = -numbers[i];
     }
-    /// Numerator of term t.
-    const mpz_class& numerator(std::size_t t) const { return numbers_[Table::term_numerator[t]]; }
-    /// Common denominator of the terms of degree d.
-    const mpz_class& denominator(int d) const { return numbers_[Table::degree_denominator[d]]; }
+    return numbers;
+}
 
-private:
-    exact_coefficients() {
-        const std::size_t count = sizeof(Table::number_negative) / sizeof(Table::number_negative[0]);
-        numbers_.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::size_t begin = Table::number_begin[i];
-            const std::size_t size = Table::number_begin[i + 1] - begin;
-            // Least significant limb first, native byte order within a limb.
-            if (size > 0) mpz_import(numbers_[i].get_mpz_t(), size, -1, sizeof(std::uint64_t), 0, 0, &Table::limbs[begin]);
-            if (Table::number_negative[i]) numbers_[i] = -numbers_[i];
-        }
-    }
-    std::vector<mpz_class> numbers_;
+/// An exact global form, however it is stored: the layout of the generated tables (term_begin,
+/// term_offsets rows of `width`), numerator(t) = numbers[term_numerator[t]] and the common
+/// denominator of degree d numbers[degree_denominator[d]].
+struct exact_form_view {
+    int support = 0;
+    int width = 0;
+    const std::uint32_t* term_begin = nullptr;
+    const std::uint8_t* term_offsets = nullptr;
+    const mpz_class* numbers = nullptr;
+    const std::uint32_t* term_numerator = nullptr;
+    const std::uint32_t* degree_denominator = nullptr;
+
+    const std::uint8_t* offsets(std::size_t t) const { return term_offsets + t * static_cast<std::size_t>(width); }
+    const mpz_class& numerator(std::size_t t) const { return numbers[term_numerator[t]]; }
+    const mpz_class& denominator(int d) const { return numbers[degree_denominator[d]]; }
 };
+
+template <class T, class = void>
+inline constexpr bool is_complete = false;
+template <class T>
+inline constexpr bool is_complete<T, std::void_t<decltype(sizeof(T))>> = true;
+
+/// The exact table of a generated tag (`Scheme::exact`, from its _exact.hpp), decoded once.
+template <class Scheme>
+const exact_form_view& exact_view_of() {
+    static_assert(is_complete<typename Scheme::exact>,
+                  "submoments: mpq_class points need the scheme's exact table: include its generated "
+                  "<name>_exact.hpp (rational.hpp includes those of the built-in schemes)");
+    using exact = typename Scheme::exact;
+    static const std::vector<mpz_class> numbers =
+        decode_numbers(exact::limbs, exact::number_begin, exact::number_negative, exact::number_count);
+    static const exact_form_view view{Scheme::support, Scheme::term_width, Scheme::term_begin,
+                                      &Scheme::term_offsets[0][0], numbers.data(), exact::term_numerator,
+                                      exact::degree_denominator};
+    return view;
+}
 
 // Number of bits of |z| (0 for zero).
 inline std::size_t bit_size(const mpz_class& z) { return sgn(z) == 0 ? 0 : mpz_sizeinbase(z.get_mpz_t(), 2); }
 
 /// out[mu] = sum_t numerator(t) * sum over facets of the integer products of pattern t, for
 /// integer coordinates xs, ys (indices wrap; facets k in [first, last)).
-template <class Table, int D>
-void integer_patterns(const std::vector<mpz_class>& xs, const std::vector<mpz_class>& ys, std::size_t first,
-                      std::size_t last, mpz_class (&out)[moment_count(D)]) {
-    const auto& coefficients = exact_coefficients<Table>::get();
+template <int D>
+void integer_patterns(const exact_form_view& form, const std::vector<mpz_class>& xs, const std::vector<mpz_class>& ys,
+                      std::size_t first, std::size_t last, mpz_class (&out)[moment_count(D)]) {
     const std::size_t n = xs.size();
-    constexpr int m = Table::support;
+    const int m = form.support;
     mpz_class product;
     mpz_class pattern_sum;
-    std::size_t at[m];
+    std::vector<std::size_t> at(static_cast<std::size_t>(m));
     int mu = 0;
     for (int d = 0; d <= D; ++d) {
         for (int q = 0; q <= d; ++q, ++mu) {
             const int p = d - q;
             out[mu] = 0;
-            for (auto t = Table::term_begin[mu]; t < Table::term_begin[mu + 1]; ++t) {
-                const auto& o = Table::term_offsets[t];
+            for (std::size_t t = form.term_begin[mu]; t < form.term_begin[mu + 1]; ++t) {
+                const std::uint8_t* o = form.offsets(t);
                 pattern_sum = 0;
                 for (std::size_t k = first; k < last; ++k) {
                     for (int j = 0; j < m; ++j) at[j] = (k + static_cast<std::size_t>(j)) % n;
@@ -79,7 +100,7 @@ void integer_patterns(const std::vector<mpz_class>& xs, const std::vector<mpz_cl
                     }
                     pattern_sum += product;
                 }
-                mpz_addmul(out[mu].get_mpz_t(), coefficients.numerator(t).get_mpz_t(), pattern_sum.get_mpz_t());
+                mpz_addmul(out[mu].get_mpz_t(), form.numerator(t).get_mpz_t(), pattern_sum.get_mpz_t());
             }
         }
     }
@@ -105,11 +126,11 @@ void over_coordinate_denominators(const mpz_class (&numerators)[moment_count(D)]
 }
 
 /// Divides every moment of degree d by the table's common denominator of that degree.
-template <int D, class Coefficients>
-void divide_by_table_denominators(const Coefficients& coefficients, mpq_class* out) {
+template <int D>
+void divide_by_table_denominators(const exact_form_view& form, mpq_class* out) {
     int mu = 0;
     for (int d = 0; d <= D; ++d)
-        for (int q = 0; q <= d; ++q, ++mu) out[mu] /= mpq_class(coefficients.denominator(d));
+        for (int q = 0; q <= d; ++q, ++mu) out[mu] /= mpq_class(form.denominator(d));
 }
 
 /// Raw moments M_{p,q}, p + q <= D, in the order of moment_index, of n >= 1 points (indices wrap).
@@ -122,11 +143,10 @@ void divide_by_table_denominators(const Coefficients& coefficients, mpq_class* o
 ///    product) each facet is evaluated with the lcm of its own m points only, and the facets'
 ///    rational values are added in a balanced tree, so that denominators grow only where sums
 ///    need them.
-template <class Table, int D, class Access>
-void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment_count(D)]) {
-    const auto& coefficients = exact_coefficients<Table>::get();
+template <int D, class Access>
+void contract_exact(const exact_form_view& form, const Access& points, std::size_t n, mpq_class (&out)[moment_count(D)]) {
     constexpr int count = moment_count(D);
-    constexpr int m = Table::support;
+    const int m = form.support;
 
     // Common denominators, given up as soon as they grow past a few times the largest one.
     mpz_class lx = 1;
@@ -152,16 +172,16 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
             mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
             ys[i] *= points.y(i).get_num();
         }
-        integer_patterns<Table, D>(xs, ys, 0, n, numerators);
+        integer_patterns<D>(form, xs, ys, 0, n, numerators);
         over_coordinate_denominators<D>(numerators, lx, ly, out);
-        divide_by_table_denominators<D>(coefficients, out);
+        divide_by_table_denominators<D>(form, out);
         return;
     }
 
     // Facet by facet: the m points of facet k as integers over their own common denominators.
     std::vector<mpq_class> facets(n * count);  // facet k, moment mu at k * count + mu
-    std::vector<mpz_class> xs(m);
-    std::vector<mpz_class> ys(m);
+    std::vector<mpz_class> xs(static_cast<std::size_t>(m));
+    std::vector<mpz_class> ys(static_cast<std::size_t>(m));
     for (std::size_t k = 0; k < n; ++k) {
         lx = 1;
         ly = 1;
@@ -178,7 +198,7 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
             ys[j] *= points.y(i).get_num();
         }
         // Facet 0 of the m-point window; m >= the offsets, so no wrap inside the window.
-        integer_patterns<Table, D>(xs, ys, 0, 1, numerators);
+        integer_patterns<D>(form, xs, ys, 0, 1, numerators);
         over_coordinate_denominators<D>(numerators, lx, ly, &facets[k * count]);
     }
     // Balanced pairwise sums: after the pass of width w, facet k (a multiple of 2w) holds the
@@ -191,7 +211,7 @@ void contract_exact(const Access& points, std::size_t n, mpq_class (&out)[moment
         }
     }
     for (int mu = 0; mu < count; ++mu) out[mu] = facets[static_cast<std::size_t>(mu)];
-    divide_by_table_denominators<D>(coefficients, out);
+    divide_by_table_denominators<D>(form, out);
 }
 
 }  // namespace submoments::detail

@@ -1,6 +1,7 @@
 #pragma once
-// Gauss-Legendre quadrature per facet for the polynomial B-spline schemes (linear, Chaikin,
-// cubic B-spline): a facet is the polynomial piece P(t) = sum_i b_i(t) P_{k+i}, t in [0, 1], of
+// Gauss-Legendre quadrature per facet for the schemes whose facets are uniform B-spline pieces
+// (a tag's bspline_order is m: linear, Chaikin, cubic B-spline, a quartic B-spline of your own):
+// a facet is the polynomial piece P(t) = sum_i b_i(t) P_{k+i}, t in [0, 1], of
 // degree m - 1, and by Green's theorem
 //   M_{p,q} = 1/(p+1) sum_facets int_0^1 X^{p+1} Y^q Y' dt,
 // a polynomial of degree (d+1)(m-1) + m-2 in t, which G = that/2 + 1 nodes integrate exactly
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <cstddef>
 
-#include "../schemes.hpp"
 #include "chunk_frame.hpp"
 #include "moment_index.hpp"
 #include "simd.hpp"
@@ -17,16 +17,6 @@
 namespace submoments::detail {
 
 SUBMOMENTS_VECTOR_CODE_BEGIN
-
-/// The B-spline order m of a scheme whose facets are uniform B-spline pieces, else 0.
-template <class Scheme>
-inline constexpr int bspline_order = 0;
-template <>
-inline constexpr int bspline_order<linear> = 2;
-template <>
-inline constexpr int bspline_order<chaikin> = 3;
-template <>
-inline constexpr int bspline_order<cubic_bspline> = 4;
 
 constexpr int gauss_nodes(int m, int D) { return ((D + 1) * (m - 1) + m - 2) / 2 + 1; }
 
@@ -44,26 +34,20 @@ struct gauss_rule {
     }
 
 private:
-    // The uniform B-spline segments of order m, b_i for the facet's control point i (offset 0
-    // is the facet's first point, as in the tables' global form), and their derivatives.
+    // The uniform B-spline segments of order m: b_i(t) = N_m(t + m - 1 - i) for the facet's
+    // control point i (offset 0 is the facet's first point, as in the tables' global form), with
+    // the cardinal B-spline N_k(u) = (u N_{k-1}(u) + (k - u) N_{k-1}(u - 1)) / (k - 1) on [0, k],
+    // and N_k'(u) = N_{k-1}(u) - N_{k-1}(u - 1).
+    static long double cardinal(int k, long double u) {
+        if (u < 0 || u > k) return 0;
+        if (k == 1) return u < 1 ? 1 : 0;
+        return (u * cardinal(k - 1, u) + (k - u) * cardinal(k - 1, u - 1)) / (k - 1);
+    }
     static void basis(long double t, long double (&v)[m], long double (&dv)[m]) {
-        const long double s = 1 - t;
-        if constexpr (m == 2) {
-            v[0] = s, v[1] = t;
-            dv[0] = -1, dv[1] = 1;
-        } else if constexpr (m == 3) {
-            v[0] = s * s / 2, v[1] = (1 + 2 * t - 2 * t * t) / 2, v[2] = t * t / 2;
-            dv[0] = -s, dv[1] = 1 - 2 * t, dv[2] = t;
-        } else {
-            static_assert(m == 4, "B-spline orders 2, 3 and 4");
-            v[0] = s * s * s / 6;
-            v[1] = (4 - 6 * t * t + 3 * t * t * t) / 6;
-            v[2] = (1 + 3 * t + 3 * t * t - 3 * t * t * t) / 6;
-            v[3] = t * t * t / 6;
-            dv[0] = -s * s / 2;
-            dv[1] = (-12 * t + 9 * t * t) / 6;
-            dv[2] = (3 + 6 * t - 9 * t * t) / 6;
-            dv[3] = t * t / 2;
+        for (int i = 0; i < m; ++i) {
+            const long double u = t + (m - 1 - i);
+            v[i] = cardinal(m, u);
+            dv[i] = cardinal(m - 1, u) - cardinal(m - 1, u - 1);
         }
     }
 

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace generator {
+namespace submoments::solver {
 
 /// Sparse integer matrix, row by row.
 struct sparse_integer_matrix {
@@ -25,6 +25,9 @@ struct sparse_integer_matrix {
 };
 
 namespace detail {
+
+/// 128-bit integers (GCC and Clang) for the residual update of the lifting.
+__extension__ typedef __int128 int128;
 
 /// r / s with r = s a (mod modulus), |r|, s <= bound; nothing when there is none.
 inline std::optional<mpq_class> reconstruct(const mpz_class& a, const mpz_class& modulus, const mpz_class& bound) {
@@ -126,9 +129,9 @@ std::optional<std::vector<std::vector<mpq_class>>> dixon_solve(const sparse_inte
             digits.emplace_back(x.begin(), x.end());
             // residual <- (residual - B x) / p, exact by construction.
             for (std::size_t r = 0; r < n; ++r) {
-                __int128 s = residual[r];
-                for (const auto& e : b.rows[r]) s -= static_cast<__int128>(e.value) * static_cast<__int128>(x[e.column]);
-                residual[r] = static_cast<std::int64_t>(s / static_cast<__int128>(P));
+                detail::int128 s = residual[r];
+                for (const auto& e : b.rows[r]) s -= static_cast<detail::int128>(e.value) * static_cast<detail::int128>(x[e.column]);
+                residual[r] = static_cast<std::int64_t>(s / static_cast<detail::int128>(P));
             }
             if (step + 1 != next_attempt) continue;
             next_attempt += next_attempt / 4 + 4;
@@ -155,4 +158,4 @@ std::optional<std::vector<std::vector<mpq_class>>> dixon_solve(const sparse_inte
     return solutions;
 }
 
-}  // namespace generator
+}  // namespace submoments::solver

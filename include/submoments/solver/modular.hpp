@@ -1,12 +1,12 @@
 #pragma once
-// Linear algebra modulo a word-size prime: the fast half of the exact solver.
+// Linear algebra modulo a word-size prime: the fast half of the exact solver (solver/forms.hpp).
 // The prime is a template constant so that `% P` compiles to multiplications.
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace generator {
+namespace submoments::solver {
 
 template <std::uint64_t P>
 struct modular {
@@ -140,4 +140,4 @@ private:
     std::vector<std::uint64_t> inverse_diagonal_;
 };
 
-}  // namespace generator
+}  // namespace submoments::solver

@@ -1,31 +1,97 @@
-#include "forms.hpp"
+#pragma once
+/// @file
+/// The exact solver: the multilinear forms of one binary scheme and one degree d, by the
+/// method of the paper (Hakenberg, Reif, Schaefer, Warren): the per-facet tensor A^(d) in the
+/// nullspace of E - I (Corollary 1), calibrated on the unit square, in a fixed gauge, its gauge
+/// direction X^(d), and the global form that the evaluators contract. Every result is verified
+/// exactly by routes other than the one that produced it. Needs GMP; used by the table generator
+/// and by custom.hpp. Nothing here throws except std::bad_alloc: a failure is a sentence.
 
-#include "dixon.hpp"
-#include "modular.hpp"
+#include <gmpxx.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <optional>
+#include <string>
+#include <vector>
 
-namespace generator {
+#include "dixon.hpp"
+#include "mask.hpp"
+#include "modular.hpp"
 
-namespace {
+namespace submoments::solver {
+
+/// Numbers sharing one positive denominator.
+struct integer_vector {
+    std::vector<mpz_class> numerators;
+    mpz_class denominator = 1;
+};
+
+/// The reduced unknowns: A_{i_1..i_{d+1}, j} with i_1 <= .. <= i_{d+1}, 0-based,
+/// enumerated in lexicographic order of (i_1, .., i_{d+1}, j).
+class reduced_index {
+public:
+    inline reduced_index(int support, int degree);
+    int support() const { return m_; }
+    int degree() const { return d_; }
+    std::size_t size() const { return multisets_.size() * static_cast<std::size_t>(m_); }
+    std::size_t multiset_count() const { return multisets_.size(); }
+    const std::vector<int>& multiset(std::size_t k) const { return multisets_[k]; }
+    /// Rank of the sorted version of `indices` (d+1 of them) among the multisets.
+    inline std::size_t rank_of_unsorted(const int* indices) const;
+    std::size_t id(std::size_t multiset_rank, int j) const { return multiset_rank * m_ + static_cast<std::size_t>(j); }
+    /// The reversed index sigma(i) = m-1-i applied to every slot.
+    inline std::size_t mirror(std::size_t id) const;
+
+private:
+    int m_, d_;
+    std::vector<std::vector<int>> multisets_;
+    std::vector<std::size_t> rank_by_key_;  // key: base-m digits of the sorted tuple
+};
+
+/// The global form of M_{p,q}: offsets (x offsets then y offsets) -> numerator.
+using global_form = std::map<std::vector<std::uint8_t>, mpz_class>;
+
+struct degree_forms {
+    int degree = 0;
+    integer_vector tensor;   // A^(d) on the reduced index
+    integer_vector gauge;    // X^(d) on the reduced index, -1 at the gauge index
+    std::vector<int> gauge_index;      // full index (i_1..i_{d+2}) 0-based where A vanishes
+    std::vector<global_form> moments;  // p = 0 .. d (q = d - p), zero terms left out
+    mpz_class moment_denominator = 1;  // shared by the moments of this degree
+    std::size_t unknowns = 0;          // after the symmetry reductions
+    double seconds = 0;
+};
+
+/// The refinement matrices S^1, S^2 (m x m) of a mask a_0 .. a_m.
+inline std::vector<std::vector<std::vector<mpq_class>>> refinement_matrices(const std::vector<mpq_class>& mask) {
+    const int m = static_cast<int>(mask.size()) - 1;
+    auto a = [&](int j) { return j < 0 || j > m ? mpq_class(0) : mask[static_cast<std::size_t>(j)]; };
+    std::vector<std::vector<std::vector<mpq_class>>> s(2, std::vector<std::vector<mpq_class>>(
+                                                              static_cast<std::size_t>(m), std::vector<mpq_class>(static_cast<std::size_t>(m))));
+    // With 1-based r, i: S1[r][i] = a(m + r - 2i), S2[r][i] = a(m + r + 1 - 2i).
+    for (int h = 0; h < 2; ++h)
+        for (int r = 0; r < m; ++r)
+            for (int i = 0; i < m; ++i) s[h][r][i] = a(m - 1 + r - 2 * i + h);
+    return s;
+}
+
+namespace detail {
 
 // Two primes below 2^31; the second is used when the first divides something it must not.
 constexpr std::uint64_t first_prime = 2147483647;   // 2^31 - 1
 constexpr std::uint64_t second_prime = 2147483629;  // 2^31 - 19
 
-std::size_t power(std::size_t base, int exponent) {
+inline std::size_t power(std::size_t base, int exponent) {
     std::size_t r = 1;
     for (int i = 0; i < exponent; ++i) r *= base;
     return r;
 }
 
-std::string where(const scheme_spec& scheme, int degree) {
-    return scheme.stem + ", degree " + std::to_string(degree) + ": ";
-}
 
 using integer_matrix = std::vector<std::vector<std::int64_t>>;  // m x m
 
@@ -35,13 +101,15 @@ struct scaled_refinement {
     integer_matrix s[2];
 };
 
-scaled_refinement scale_refinement(const std::vector<mpq_class>& mask) {
+/// False (and `error` says why) when the mask's denominators are too large for 64-bit integers.
+inline bool scale_refinement(const std::vector<mpq_class>& mask, scaled_refinement& r, std::string& error) {
     const auto matrices = refinement_matrices(mask);
     mpz_class scale = 1;
     for (const auto& a : mask) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), a.get_den().get_mpz_t());
-    if (!scale.fits_slong_p() || scale > 1 << 20)
-        throw generation_error("the mask's common denominator " + scale.get_str() + " is too large");
-    scaled_refinement r;
+    if (!scale.fits_slong_p() || scale > 1 << 20) {
+        error = "the mask's common denominator " + scale.get_str() + " is too large (at most 2^20)";
+        return false;
+    }
     r.scale = scale.get_si();
     const std::size_t m = matrices[0].size();
     for (int h = 0; h < 2; ++h) {
@@ -52,7 +120,7 @@ scaled_refinement scale_refinement(const std::vector<mpq_class>& mask) {
                 r.s[h][i][j] = mpz_class(v.get_num()).get_si();
             }
     }
-    return r;
+    return true;
 }
 
 /// Calls f(tuple) for every ordered tuple in [0, m)^length.
@@ -69,7 +137,7 @@ void for_each_tuple(int m, int length, F&& f) {
 }
 
 /// Rows of s^(d+2) E on the reduced index: A_u = sum_v E[u][v] A_v (Corollary 1).
-std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> invariance_rows(const reduced_index& index,
+inline std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> invariance_rows(const reduced_index& index,
                                                                               const scaled_refinement& r) {
     const int m = index.support(), d = index.degree();
     std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> rows(index.size());
@@ -119,7 +187,7 @@ struct mirrored_space {
     std::vector<int> sign_of;                 // reduced id -> +1 / -1 relative to its unknown
 };
 
-mirrored_space mirror_space(const reduced_index& index, int sign) {
+inline mirrored_space mirror_space(const reduced_index& index, int sign) {
     mirrored_space space;
     space.unknown_of.assign(index.size(), -1);
     space.sign_of.assign(index.size(), 0);
@@ -138,7 +206,7 @@ mirrored_space mirror_space(const reduced_index& index, int sign) {
 }
 
 /// (s^(d+2) E - s^(d+2) I) restricted to a mirrored space, one row per unknown.
-sparse_integer_matrix restricted_system(const std::vector<std::vector<std::pair<std::size_t, std::int64_t>>>& rows,
+inline sparse_integer_matrix restricted_system(const std::vector<std::vector<std::pair<std::size_t, std::int64_t>>>& rows,
                                         const mirrored_space& space, std::int64_t diagonal) {
     sparse_integer_matrix b;
     const std::size_t n = space.representative.size();
@@ -213,7 +281,7 @@ std::size_t nullity(const sparse_integer_matrix& b) {
 }
 
 /// Rational vector -> common denominator and integer numerators, in lowest terms.
-integer_vector to_integers(const std::vector<mpq_class>& v) {
+inline integer_vector to_integers(const std::vector<mpq_class>& v) {
     integer_vector r;
     for (const auto& x : v) mpz_lcm(r.denominator.get_mpz_t(), r.denominator.get_mpz_t(), x.get_den().get_mpz_t());
     r.numerators.reserve(v.size());
@@ -232,7 +300,7 @@ struct calibration_polygon {
 
 /// count_p[u]: how often the monomial of reduced entry u is 1 on P_c, over facets and orderings;
 /// M_{p,q}(P_c) = sum_u A_u count_p[u] / (p+1).
-std::vector<std::vector<long>> calibration_counts(const reduced_index& index) {
+inline std::vector<std::vector<long>> calibration_counts(const reduced_index& index) {
     const int m = index.support(), d = index.degree();
     const calibration_polygon square{m};
     std::vector<std::vector<long>> counts(static_cast<std::size_t>(d + 1), std::vector<long>(index.size(), 0));
@@ -251,7 +319,7 @@ std::vector<std::vector<long>> calibration_counts(const reduced_index& index) {
 }
 
 /// The full tensor (all m^(d+2) entries, i_1 most significant) of a reduced one.
-std::vector<mpz_class> full_tensor(const reduced_index& index, const std::vector<mpz_class>& reduced) {
+inline std::vector<mpz_class> full_tensor(const reduced_index& index, const std::vector<mpz_class>& reduced) {
     const int m = index.support(), d = index.degree();
     std::vector<mpz_class> full;
     full.reserve(power(static_cast<std::size_t>(m), d + 2));
@@ -262,7 +330,7 @@ std::vector<mpz_class> full_tensor(const reduced_index& index, const std::vector
 }
 
 /// Whether sum_h (S^h)^T x .. x (S^h)^T T = T, checked on the full tensor by mode products.
-bool invariant(const reduced_index& index, const scaled_refinement& r, const std::vector<mpz_class>& reduced) {
+inline bool invariant(const reduced_index& index, const scaled_refinement& r, const std::vector<mpz_class>& reduced) {
     const int m = index.support(), d = index.degree();
     const std::vector<mpz_class> tensor = full_tensor(index, reduced);
     std::vector<mpz_class> total(tensor.size(), 0);
@@ -295,7 +363,7 @@ bool invariant(const reduced_index& index, const scaled_refinement& r, const std
 
 /// Global forms of M_{p,q}, p = 0..d, of a reduced tensor: every ordered entry's monomial,
 /// shifted so that its smallest offset is 0. Numerators over denominator * lcm(1..d+1).
-std::vector<global_form> global_forms(const reduced_index& index, const std::vector<mpz_class>& reduced,
+inline std::vector<global_form> global_forms(const reduced_index& index, const std::vector<mpz_class>& reduced,
                                       long& denominator_factor) {
     const int m = index.support(), d = index.degree();
     long l = 1;
@@ -320,7 +388,7 @@ std::vector<global_form> global_forms(const reduced_index& index, const std::vec
 }
 
 /// M_{p,q} of the calibration polygon from a global form (numerators over `denominator`).
-mpq_class evaluate_on_square(const global_form& form, int m, int p, const mpz_class& denominator) {
+inline mpq_class evaluate_on_square(const global_form& form, int m, int p, const mpz_class& denominator) {
     const calibration_polygon square{m};
     mpz_class sum = 0;
     for (std::size_t k = 0; k < square.size(); ++k)
@@ -335,10 +403,10 @@ mpq_class evaluate_on_square(const global_form& form, int m, int p, const mpz_cl
     return r;
 }
 
-}  // namespace
+}  // namespace detail
 
 reduced_index::reduced_index(int support, int degree) : m_(support), d_(degree) {
-    rank_by_key_.assign(power(static_cast<std::size_t>(m_), d_ + 1), std::numeric_limits<std::size_t>::max());
+    rank_by_key_.assign(detail::power(static_cast<std::size_t>(m_), d_ + 1), std::numeric_limits<std::size_t>::max());
     std::vector<int> t(static_cast<std::size_t>(d_ + 1), 0);
     while (true) {
         std::size_t key = 0;
@@ -370,144 +438,224 @@ std::size_t reduced_index::mirror(std::size_t id) const {
     return this->id(rank_of_unsorted(mirrored), m_ - 1 - j);
 }
 
-std::vector<std::vector<std::vector<mpq_class>>> refinement_matrices(const std::vector<mpq_class>& mask) {
-    const int m = static_cast<int>(mask.size()) - 1;
-    auto a = [&](int j) { return j < 0 || j > m ? mpq_class(0) : mask[static_cast<std::size_t>(j)]; };
-    std::vector<std::vector<std::vector<mpq_class>>> s(2, std::vector<std::vector<mpq_class>>(
-                                                              static_cast<std::size_t>(m), std::vector<mpq_class>(static_cast<std::size_t>(m))));
-    // With 1-based r, i: S1[r][i] = a(m + r - 2i), S2[r][i] = a(m + r + 1 - 2i).
-    for (int h = 0; h < 2; ++h)
-        for (int r = 0; r < m; ++r)
-            for (int i = 0; i < m; ++i) s[h][r][i] = a(m - 1 + r - 2 * i + h);
-    return s;
-}
 
-degree_forms solve_degree(const scheme_spec& scheme, int degree) {
-    const auto start = std::chrono::steady_clock::now();
-    const std::string problem = mask_problem(scheme.mask);
-    if (!problem.empty()) throw generation_error(where(scheme, degree) + problem);
-    if (degree < 0 || degree > 4) throw generation_error(where(scheme, degree) + "degrees 0 to 4 are supported");
-    const int m = scheme.support();
-    const reduced_index index(m, degree);
-    const scaled_refinement r = scale_refinement(scheme.mask);
-    // The system is built and lifted in 64-bit integers: every entry of s^(d+2) E, summed over
-    // the (d+1)! orderings and both halves, times the number of unknowns, must stay below 2^62.
-    {
-        std::int64_t largest = 0;
-        for (const auto& s : r.s)
-            for (const auto& row : s)
-                for (std::int64_t v : row) largest = std::max(largest, v < 0 ? -v : v);
-        mpz_class bound = 2 * index.size();
-        for (int k = 1; k <= degree + 1; ++k) bound *= k;
-        for (int k = 0; k < degree + 2; ++k) bound *= std::max<std::int64_t>(largest, r.scale);
-        if (bound >= mpz_class(1) << 62)
-            throw generation_error(where(scheme, degree) + "the mask's weights, scaled to integers by their common denominator " +
-                                   std::to_string(r.scale) + ", are too large for the solver's 64-bit integer arithmetic");
+namespace detail {
+
+/// The invariance system on the antisymmetric and the symmetric reduced unknowns.
+struct invariance_system {
+    reduced_index index;
+    scaled_refinement refinement;
+    mirrored_space odd, even;
+    sparse_integer_matrix odd_system, even_system;
+};
+
+/// Step 1: the checks on the input, and the system (E - I) x = 0 of Corollary 1, scaled to
+/// integers. The system is built and lifted in 64-bit integers: every entry of s^(d+2) E,
+/// summed over the (d+1)! orderings and both halves, times the number of unknowns, must stay
+/// below 2^62.
+inline std::optional<invariance_system> build_system(const std::vector<mpq_class>& mask, int degree,
+                                                     std::string& error) {
+    error = mask_problem(mask);
+    if (!error.empty()) return std::nullopt;
+    if (mask != trimmed_mask(mask)) {
+        error = "the mask has zero weights at its ends; trim them first (trimmed_mask)";
+        return std::nullopt;
     }
-    const auto rows = invariance_rows(index, r);
-    mpz_class diagonal_z;
-    mpz_ui_pow_ui(diagonal_z.get_mpz_t(), static_cast<unsigned long>(r.scale), static_cast<unsigned long>(degree + 2));
-    const std::int64_t diagonal = diagonal_z.get_si();
-
+    if (degree < 0 || degree > 4) {
+        error = "degrees 0 to 4 are supported";
+        return std::nullopt;
+    }
+    const int m = static_cast<int>(mask.size()) - 1;
+    invariance_system sys{reduced_index(m, degree), {}, {}, {}, {}, {}};
+    if (!scale_refinement(mask, sys.refinement, error)) return std::nullopt;
+    const scaled_refinement& r = sys.refinement;
+    std::int64_t largest = 0;
+    for (const auto& s : r.s)
+        for (const auto& row : s)
+            for (std::int64_t v : row) largest = std::max(largest, v < 0 ? -v : v);
+    mpz_class bound = 2 * sys.index.size();
+    for (int k = 1; k <= degree + 1; ++k) bound *= k;
+    for (int k = 0; k < degree + 2; ++k) bound *= std::max<std::int64_t>(largest, r.scale);
+    if (bound >= mpz_class(1) << 62) {
+        error = "the mask's weights, scaled to integers by their common denominator " + std::to_string(r.scale) +
+                ", are too large for the solver's 64-bit integer arithmetic";
+        return std::nullopt;
+    }
+    const auto rows = invariance_rows(sys.index, r);
+    mpz_class diagonal;
+    mpz_ui_pow_ui(diagonal.get_mpz_t(), static_cast<unsigned long>(r.scale), static_cast<unsigned long>(degree + 2));
     // The integral solution is antisymmetric under the mirror i -> m-1-i (the mask is
     // symmetric), and so is the gauge; solve there, and show the symmetric part is trivial.
-    const mirrored_space odd = mirror_space(index, -1), even = mirror_space(index, +1);
-    const sparse_integer_matrix odd_system = restricted_system(rows, odd, diagonal);
-    const sparse_integer_matrix even_system = restricted_system(rows, even, diagonal);
+    sys.odd = mirror_space(sys.index, -1);
+    sys.even = mirror_space(sys.index, +1);
+    sys.odd_system = restricted_system(rows, sys.odd, diagonal.get_si());
+    sys.even_system = restricted_system(rows, sys.even, diagonal.get_si());
+    return sys;
+}
 
+/// Step 2: a basis of the nullspace (dimension 2: the moment and the gauge), on the reduced index.
+inline std::optional<std::vector<std::vector<mpq_class>>> nullspace_basis(const invariance_system& sys,
+                                                                         std::string& error) {
     std::size_t odd_nullity = 0;
-    auto basis = nullspace_with<first_prime>(odd_system, 2, odd_nullity);
-    if (!basis) basis = nullspace_with<second_prime>(odd_system, 2, odd_nullity);
-    if (!basis)
-        throw generation_error(where(scheme, degree) + "the nullspace of E - I (antisymmetric part) has dimension " +
-                               std::to_string(odd_nullity) + ", expected 2 (the moment and the gauge)");
-    std::size_t even_nullity = nullity<first_prime>(even_system);
-    if (even_nullity != 0) even_nullity = nullity<second_prime>(even_system);
-    if (even_nullity != 0)
-        throw generation_error(where(scheme, degree) + "the nullspace of E - I has a symmetric part of dimension " +
-                               std::to_string(even_nullity) + ", expected 0");
-
-    // Back to the reduced index.
+    auto basis = nullspace_with<first_prime>(sys.odd_system, 2, odd_nullity);
+    if (!basis) basis = nullspace_with<second_prime>(sys.odd_system, 2, odd_nullity);
+    if (!basis) {
+        error = "the nullspace of E - I (antisymmetric part) has dimension " + std::to_string(odd_nullity) +
+                ", expected 2 (the moment and the gauge)";
+        return std::nullopt;
+    }
+    std::size_t even_nullity = nullity<first_prime>(sys.even_system);
+    if (even_nullity != 0) even_nullity = nullity<second_prime>(sys.even_system);
+    if (even_nullity != 0) {
+        error = "the nullspace of E - I has a symmetric part of dimension " + std::to_string(even_nullity) +
+                ", expected 0";
+        return std::nullopt;
+    }
     std::vector<std::vector<mpq_class>> vectors;
     for (const auto& v : *basis) {
-        std::vector<mpq_class> full(index.size(), 0);
-        for (std::size_t u = 0; u < index.size(); ++u)
-            if (odd.unknown_of[u] >= 0) full[u] = odd.sign_of[u] * v[static_cast<std::size_t>(odd.unknown_of[u])];
+        std::vector<mpq_class> full(sys.index.size(), 0);
+        for (std::size_t u = 0; u < sys.index.size(); ++u)
+            if (sys.odd.unknown_of[u] >= 0)
+                full[u] = sys.odd.sign_of[u] * v[static_cast<std::size_t>(sys.odd.unknown_of[u])];
         vectors.push_back(std::move(full));
     }
+    return vectors;
+}
 
-    // Calibration on the unit square, for every p + q = d at once.
+/// The moment and the gauge direction, as combinations of the basis.
+struct calibrated {
+    std::vector<mpq_class> moment;
+    std::vector<mpq_class> gauge;
+};
+
+/// Step 3: the calibration on the unit square, for every p + q = d at once: the combination
+/// whose M_{p,q} of the calibration polygon is 1/((p+1)(q+1)), and the one that gives 0.
+inline std::optional<calibrated> calibrate(const reduced_index& index, const std::vector<std::vector<mpq_class>>& basis,
+                                          std::string& error) {
+    const int degree = index.degree();
     const auto counts = calibration_counts(index);
-    auto calibrate = [&](const std::vector<mpq_class>& v, int p) {
+    auto on_square = [&](const std::vector<mpq_class>& v, int p) {
         mpq_class sum = 0;
         for (std::size_t u = 0; u < v.size(); ++u)
-            if (counts[p][u] != 0 && v[u] != 0) sum += v[u] * counts[p][u];
+            if (counts[static_cast<std::size_t>(p)][u] != 0 && v[u] != 0) sum += v[u] * counts[static_cast<std::size_t>(p)][u];
         return mpq_class(sum / (p + 1));
     };
     std::vector<mpq_class> c0, c1, target;
     for (int p = 0; p <= degree; ++p) {
-        c0.push_back(calibrate(vectors[0], p));
-        c1.push_back(calibrate(vectors[1], p));
+        c0.push_back(on_square(basis[0], p));
+        c1.push_back(on_square(basis[1], p));
         target.push_back(mpq_class(1, (p + 1) * (degree - p + 1)));
     }
     int pick = 0;
-    while (pick <= degree && c0[pick] == 0 && c1[pick] == 0) ++pick;
-    if (pick > degree) throw generation_error(where(scheme, degree) + "the nullspace gives zero on the unit square");
+    while (pick <= degree && c0[static_cast<std::size_t>(pick)] == 0 && c1[static_cast<std::size_t>(pick)] == 0) ++pick;
+    if (pick > degree) {
+        error = "the nullspace gives zero on the unit square";
+        return std::nullopt;
+    }
+    const auto at = static_cast<std::size_t>(pick);
     auto combine = [&](const mpq_class& a, const mpq_class& b) {
         std::vector<mpq_class> v(index.size());
-        for (std::size_t u = 0; u < v.size(); ++u) v[u] = a * vectors[0][u] + b * vectors[1][u];
+        for (std::size_t u = 0; u < v.size(); ++u) v[u] = a * basis[0][u] + b * basis[1][u];
         return v;
     };
-    std::vector<mpq_class> gauge = combine(c1[pick], -c0[pick]);
-    std::vector<mpq_class> moment = c0[pick] != 0 ? combine(target[pick] / c0[pick], 0) : combine(0, target[pick] / c1[pick]);
+    calibrated c;
+    c.gauge = combine(c1[at], -c0[at]);
+    c.moment = c0[at] != 0 ? combine(target[at] / c0[at], 0) : combine(0, target[at] / c1[at]);
     for (int p = 0; p <= degree; ++p) {
-        if (calibrate(gauge, p) != 0 || calibrate(moment, p) != target[p])
-            throw generation_error(where(scheme, degree) + "calibration for p = " + std::to_string(p) +
-                                   " is inconsistent with p = " + std::to_string(pick));
+        if (on_square(c.gauge, p) != 0 || on_square(c.moment, p) != target[static_cast<std::size_t>(p)]) {
+            error = "calibration for p = " + std::to_string(p) + " is inconsistent with p = " + std::to_string(pick);
+            return std::nullopt;
+        }
     }
+    return c;
+}
 
-    // Gauge rule: A vanishes at the lexicographically first full index where X does not.
-    degree_forms out;
-    out.degree = degree;
-    for_each_tuple(m, degree + 2, [&](const std::vector<int>& i) {
+/// Step 4: the gauge rule. A vanishes at the lexicographically first full index where X does
+/// not; X is scaled to -1 there.
+inline bool fix_gauge(const reduced_index& index, calibrated& c, degree_forms& out, std::string& error) {
+    const int degree = index.degree();
+    for_each_tuple(index.support(), degree + 2, [&](const std::vector<int>& i) {
         if (!out.gauge_index.empty()) return;
-        if (gauge[index.id(index.rank_of_unsorted(i.data()), i[static_cast<std::size_t>(degree + 1)])] != 0) out.gauge_index = i;
+        if (c.gauge[index.id(index.rank_of_unsorted(i.data()), i[static_cast<std::size_t>(degree + 1)])] != 0)
+            out.gauge_index = i;
     });
-    if (out.gauge_index.empty()) throw generation_error(where(scheme, degree) + "the gauge direction is zero");
+    if (out.gauge_index.empty()) {
+        error = "the gauge direction is zero";
+        return false;
+    }
     const std::size_t g = index.id(index.rank_of_unsorted(out.gauge_index.data()), out.gauge_index.back());
-    const mpq_class gauge_scale = -1 / gauge[g];
-    for (auto& v : gauge) v *= gauge_scale;
-    const mpq_class shift = moment[g];
-    for (std::size_t u = 0; u < moment.size(); ++u) moment[u] += shift * gauge[u];
-    out.tensor = to_integers(moment);
-    out.gauge = to_integers(gauge);
-    out.unknowns = odd.representative.size();
+    const mpq_class gauge_scale = -1 / c.gauge[g];
+    for (auto& v : c.gauge) v *= gauge_scale;
+    const mpq_class shift = c.moment[g];
+    for (std::size_t u = 0; u < c.moment.size(); ++u) c.moment[u] += shift * c.gauge[u];
+    out.tensor = to_integers(c.moment);
+    out.gauge = to_integers(c.gauge);
+    return true;
+}
 
-    // Exact checks, each by a route other than the one that produced the numbers.
-    if (!invariant(index, r, out.tensor.numerators))
-        throw generation_error(where(scheme, degree) + "the tensor A is not invariant under subdivision");
-    if (!invariant(index, r, out.gauge.numerators))
-        throw generation_error(where(scheme, degree) + "the gauge direction X is not invariant under subdivision");
+/// Step 5: the exact checks, each by a route other than the one that produced the numbers:
+/// A and X invariant under subdivision (mode products on the full tensors), the global form
+/// right on the unit square, the gauge's global form zero. Then the global form in lowest terms.
+inline bool verify_and_reduce(const invariance_system& sys, degree_forms& out, std::string& error) {
+    const reduced_index& index = sys.index;
+    const int m = index.support(), degree = index.degree();
+    if (!invariant(index, sys.refinement, out.tensor.numerators)) {
+        error = "the tensor A is not invariant under subdivision";
+        return false;
+    }
+    if (!invariant(index, sys.refinement, out.gauge.numerators)) {
+        error = "the gauge direction X is not invariant under subdivision";
+        return false;
+    }
     long factor = 1;
     out.moments = global_forms(index, out.tensor.numerators, factor);
     out.moment_denominator = out.tensor.denominator * factor;
-    for (int p = 0; p <= degree; ++p)
-        if (evaluate_on_square(out.moments[p], m, p, out.moment_denominator) != target[p])
-            throw generation_error(where(scheme, degree) + "the global form misses the unit square's M_{" +
-                                   std::to_string(p) + "," + std::to_string(degree - p) + "}");
+    for (int p = 0; p <= degree; ++p) {
+        if (evaluate_on_square(out.moments[static_cast<std::size_t>(p)], m, p, out.moment_denominator) !=
+            mpq_class(1, (p + 1) * (degree - p + 1))) {
+            error = "the global form misses the unit square's M_{" + std::to_string(p) + "," +
+                    std::to_string(degree - p) + "}";
+            return false;
+        }
+    }
     long unused = 1;
-    for (const auto& form : global_forms(index, out.gauge.numerators, unused))
-        if (!form.empty()) throw generation_error(where(scheme, degree) + "the gauge direction has a nonzero global form");
-    // Lowest terms for the global form.
+    for (const auto& form : global_forms(index, out.gauge.numerators, unused)) {
+        if (!form.empty()) {
+            error = "the gauge direction has a nonzero global form";
+            return false;
+        }
+    }
     mpz_class common = out.moment_denominator;
     for (const auto& form : out.moments)
         for (const auto& term : form) mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), term.second.get_mpz_t());
     out.moment_denominator /= common;
     for (auto& form : out.moments)
         for (auto& term : form) term.second /= common;
+    return true;
+}
 
+}  // namespace detail
+
+/// Solves, calibrates, fixes the gauge and verifies the forms of degree `degree` (0 .. 4) of
+/// the scheme with the (trimmed) mask `mask`. Nothing, and `error` names the cause in one
+/// sentence ("the nullspace of E - I ... has dimension 3, expected 2"), when the mask is not a
+/// binary scheme the solver handles or a check fails.
+inline std::optional<degree_forms> solve_degree(const std::vector<mpq_class>& mask, int degree, std::string& error) {
+    const auto start = std::chrono::steady_clock::now();
+    error.clear();
+    const auto sys = detail::build_system(mask, degree, error);
+    if (!sys) return std::nullopt;
+    const auto basis = detail::nullspace_basis(*sys, error);
+    if (!basis) return std::nullopt;
+    auto forms = detail::calibrate(sys->index, *basis, error);
+    if (!forms) return std::nullopt;
+    degree_forms out;
+    out.degree = degree;
+    out.unknowns = sys->odd.representative.size();
+    if (!detail::fix_gauge(sys->index, *forms, out, error)) return std::nullopt;
+    if (!detail::verify_and_reduce(*sys, out, error)) return std::nullopt;
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 
-}  // namespace generator
+}  // namespace submoments::solver
