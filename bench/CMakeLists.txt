@@ -10,6 +10,7 @@ add_executable(submoments-bench
   subdivided_polygon.cpp
   submoments_moments.cpp
   submoments_mass.cpp
+  submoments_custom.cpp
   exact.cpp)
 target_link_libraries(submoments-bench PRIVATE submoments::rational benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)

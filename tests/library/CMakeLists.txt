@@ -12,7 +12,7 @@ set(_library_tests
   mass_properties.cpp
   subdivide.cpp)
 if(TARGET submoments::rational)
-  list(APPEND _library_tests rational.cpp)
+  list(APPEND _library_tests rational.cpp custom.cpp)
 endif()
 if(TARGET submoments::eigen)
   list(APPEND _library_tests eigen.cpp)
