@@ -74,8 +74,8 @@ scheme_report analyse_at(const std::vector<std::array<T, 2>>& points) {
 
     for (int d = 0; d <= D; ++d)
         for (int q = 0; q <= d; ++q)
-            r.raw.push_back({moment_name("m", d - q, q), make_quantity(raw(d - q, q))});
-    r.area = make_quantity(raw(0, 0));
+            r.raw.push_back({moment_name("m", d - q, q), make_quantity((*raw)(d - q, q))});
+    r.area = make_quantity((*raw)(0, 0));
     r.has_centroid = static_cast<bool>(central);
     if (r.has_centroid)
         r.centroid = {make_quantity(central->centroid[0]), make_quantity(central->centroid[1])};

@@ -14,9 +14,9 @@ namespace submoments {
 /// is NaN or infinite or the area overflows T. A zero area is a valid result here.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto area(const Points& points) {
-    const auto r = moments<Scheme, 0>(points);
-    using T = std::remove_const_t<std::remove_reference_t<decltype(r(0, 0))>>;
-    return r ? result<T>(r(0, 0)) : result<T>(r.status());
+    const auto m = moments<Scheme, 0>(points);
+    using T = typename detail::point_access<Points>::value_type;
+    return m ? result<T>((*m)(0, 0)) : result<T>(m.status());
 }
 
 /// The same for n points stored interleaved as x0, y0, x1, y1, ...

@@ -7,6 +7,7 @@
 ///
 ///     Eigen::Matrix2Xd points(2, n);  // ...
 ///     auto m = submoments::moments<submoments::chaikin, 2>(points);
+///     if (m) use((*m)(2, 0));
 
 #include <Eigen/Core>
 

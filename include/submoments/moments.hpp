@@ -4,6 +4,7 @@
 
 #include <cassert>
 #include <cstddef>
+#include <utility>
 
 #include "detail/evaluate.hpp"
 #include "detail/moment_index.hpp"
@@ -19,13 +20,13 @@ class moment_set;
 
 namespace detail {
 template <class T, int D, class C>
-moment_set<T, D> make_moment_set(const local_moments<C, D>& local);
+result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local);
 }  // namespace detail
 
-/// All raw moments M_{p,q} with p + q <= D of one curve, and the status of their evaluation.
-/// The moments are signed and weighted by the winding number: a counter-clockwise simple curve
-/// gives positive area, a clockwise one the negated moments, a figure eight the difference of
-/// its lobes. When the status is not ok, every moment reads 0.
+/// All raw moments M_{p,q} with p + q <= D of one curve, as returned (inside a result) by
+/// moments(). The moments are signed and weighted by the winding number: a counter-clockwise
+/// simple curve gives positive area, a clockwise one the negated moments, a figure eight the
+/// difference of its lobes. A default-constructed moment_set reads 0 everywhere.
 template <class T, int D>
 class moment_set {
 public:
@@ -45,38 +46,29 @@ public:
         return values_[detail::moment_index(P, Q)];
     }
 
-    /// ok, no_points (no control points) or non_finite_input (a NaN or infinite coordinate, or a
-    /// moment that overflows T).
-    submoments::status status() const { return status_; }
-    /// True when the status is ok.
-    explicit operator bool() const { return status_ == status::ok; }
-
 private:
     template <class U, int E, class C>
-    friend moment_set<U, E> detail::make_moment_set(const detail::local_moments<C, E>& local);
+    friend result<moment_set<U, E>> detail::make_moment_set(const detail::local_moments<C, E>& local);
 
     T values_[detail::moment_count(D)] = {};
-    submoments::status status_ = status::ok;
 };
 
 namespace detail {
 
 // Shifts the local moments back to the origin and rounds them to T.
 template <class T, int D, class C>
-moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
-    moment_set<T, D> r;
-    r.status_ = local.state;
-    if (local.state != status::ok) return r;
+result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local) {
+    using R = result<moment_set<T, D>>;
+    if (local.state != status::ok) return R(local.state);
     C raw[moment_count(D)];
     shift_moments<D>(local.m, local.ref_x, local.ref_y, raw);
+    moment_set<T, D> r;
     for (int mu = 0; mu < moment_count(D); ++mu) {
         if (!evaluator<T>::finite(raw[mu]) || !evaluator<T>::narrow(raw[mu], r.values_[mu])) {
-            moment_set<T, D> overflow;
-            overflow.status_ = status::non_finite_input;
-            return overflow;
+            return R(status::non_finite_input);
         }
     }
-    return r;
+    return R(std::move(r));
 }
 
 }  // namespace detail
@@ -94,9 +86,10 @@ moment_set<T, D> make_moment_set(const local_moments<C, D>& local) {
 ///   rational.hpp) mpq_class; the moments have type T. long double is accepted (reference point
 ///   and shift in long double), but the contraction is in double, so its results are only as
 ///   accurate as double's (relative error about 1e-16, not 1e-19); use mpq_class for more.
-/// @return the moments and a status: no_points when the range is empty, non_finite_input when
-///   a coordinate is NaN or infinite or a moment overflows T; otherwise ok. No heap allocation
-///   for floating-point T.
+/// @return a result<moment_set<T, D>>: when it is ok, `(*m)(p, q)` is M_{p,q} (or
+///   `m->get<P, Q>()`, bounds checked at compile time). Its status is no_points when the range
+///   is empty, non_finite_input when a coordinate is NaN or infinite or a moment overflows T;
+///   otherwise ok. No heap allocation for floating-point T.
 ///
 /// Floating point: the moments are computed about the mean of at most 64 control points (at
 /// equal strides) and shifted back with the binomial formula, so that a curve far from the
@@ -112,7 +105,7 @@ auto moments(const Points& points) {
 
 /// The same for n points stored interleaved as x0, y0, x1, y1, ... (2n values).
 template <class Scheme, int D, class T>
-moment_set<T, D> moments(const T* xy, std::size_t n) {
+result<moment_set<T, D>> moments(const T* xy, std::size_t n) {
     return moments<Scheme, D>(detail::interleaved_points<T>(xy, n));
 }
 

@@ -35,7 +35,7 @@ TEST_CASE("area: equals M_{0,0}, negated for the reversed curve, scaled by the s
         using scheme = decltype(tag);
         const auto a = sm::area<scheme>(p);
         REQUIRE(a);
-        CHECK(*a == sm::moments<scheme, 0>(p)(0, 0));
+        CHECK(*a == (*sm::moments<scheme, 0>(p))(0, 0));
         CHECK(*a > 0);
         CHECK(*sm::area<scheme>(test::reversed(p)) == Approx(-*a).epsilon(1e-14));
         auto doubled = p;

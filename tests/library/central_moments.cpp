@@ -181,13 +181,13 @@ TEST_CASE("central_moments: the binomial formula on the raw moments, up to degre
             const auto raw = sm::moments<scheme, D>(p);
             REQUIRE(raw);
             const auto c = sm::central_moments<scheme, D>(p);
-            if (raw(0, 0) == 0) {
+            if ((*raw)(0, 0) == 0) {
                 CHECK(c.status() == sm::status::zero_area);
                 continue;
             }
             REQUIRE(c);
             for (int d = 0; d <= D; ++d) {
-                for (int j = 0; j <= d; ++j) CHECK((*c)(d - j, j) == binomial_central(raw, d - j, j));
+                for (int j = 0; j <= d; ++j) CHECK((*c)(d - j, j) == binomial_central(*raw, d - j, j));
             }
         }
     });
@@ -195,11 +195,12 @@ TEST_CASE("central_moments: the binomial formula on the raw moments, up to degre
     static_assert(sm::cubic_bspline::max_degree == 3, "cubic B-spline tables go to degree 3");
     const auto raw = sm::moments<sm::cubic_bspline, 3>(whale);
     const auto c = sm::central_moments<sm::cubic_bspline, 3>(whale);
+    REQUIRE(raw);
     REQUIRE(c);
-    CHECK((*c)(3, 0) == binomial_central(raw, 3, 0));
-    CHECK((*c)(2, 1) == binomial_central(raw, 2, 1));
-    CHECK((*c)(1, 2) == binomial_central(raw, 1, 2));
-    CHECK((*c)(0, 3) == binomial_central(raw, 0, 3));
+    CHECK((*c)(3, 0) == binomial_central(*raw, 3, 0));
+    CHECK((*c)(2, 1) == binomial_central(*raw, 2, 1));
+    CHECK((*c)(1, 2) == binomial_central(*raw, 1, 2));
+    CHECK((*c)(0, 3) == binomial_central(*raw, 0, 3));
 }
 
 TEST_CASE("central_moments: double matches the exact central moments far from the origin") {

@@ -31,7 +31,7 @@ TEST_CASE("eigen: 2xN matrices, maps, blocks and vectors of Vector2d are point r
     const auto check = [&](const auto& m) {
         REQUIRE(m);
         for (int d = 0; d <= 2; ++d)
-            for (int q = 0; q <= d; ++q) CHECK(m(d - q, q) == expected(d - q, q));
+            for (int q = 0; q <= d; ++q) CHECK((*m)(d - q, q) == (*expected)(d - q, q));
     };
     check(sm::moments<sm::dual_three_point, 2>(matrix));
     check(sm::moments<sm::dual_three_point, 2>(map));

@@ -75,10 +75,10 @@ struct span_like {  // a minimal view: data() and size()
 };
 
 template <class Scheme, int D, class T>
-void check_same(const sm::moment_set<T, D>& a, const sm::moment_set<T, D>& b) {
+void check_same(const sm::result<sm::moment_set<T, D>>& a, const sm::result<sm::moment_set<T, D>>& b) {
     REQUIRE(a.status() == b.status());
     for (int d = 0; d <= D; ++d)
-        for (int q = 0; q <= d; ++q) CHECK(a(d - q, q) == b(d - q, q));
+        for (int q = 0; q <= d; ++q) CHECK((*a)(d - q, q) == (*b)(d - q, q));
 }
 
 }  // namespace
@@ -91,12 +91,12 @@ TEST_CASE("moments: the linear scheme gives the polygon's moments (triangle fans
         const auto m = sm::moments<sm::linear, 2>(p);
         REQUIRE(m);
         const double size = std::fabs(expected[0]);
-        CHECK(m(0, 0) == Approx(expected[0]).epsilon(1e-14));
-        CHECK(m(1, 0) == Approx(expected[1]).margin(1e-14 * size));
-        CHECK(m(0, 1) == Approx(expected[2]).margin(1e-14 * size));
-        CHECK(m(2, 0) == Approx(expected[3]).margin(1e-14 * size));
-        CHECK(m(1, 1) == Approx(expected[4]).margin(1e-14 * size));
-        CHECK(m(0, 2) == Approx(expected[5]).margin(1e-14 * size));
+        CHECK((*m)(0, 0) == Approx(expected[0]).epsilon(1e-14));
+        CHECK((*m)(1, 0) == Approx(expected[1]).margin(1e-14 * size));
+        CHECK((*m)(0, 1) == Approx(expected[2]).margin(1e-14 * size));
+        CHECK((*m)(2, 0) == Approx(expected[3]).margin(1e-14 * size));
+        CHECK((*m)(1, 1) == Approx(expected[4]).margin(1e-14 * size));
+        CHECK((*m)(0, 2) == Approx(expected[5]).margin(1e-14 * size));
     }
 }
 
@@ -128,19 +128,19 @@ TEST_CASE("moments: every point form gives the same moments") {
         f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
         fd.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
     }
-    const sm::moment_set<float, 3> mf = sm::moments<sm::four_point, 3>(f);
+    const sm::result<sm::moment_set<float, 3>> mf = sm::moments<sm::four_point, 3>(f);
     const auto md = sm::moments<sm::four_point, 3>(fd);
     REQUIRE(mf);
     for (int d = 0; d <= 3; ++d)
-        for (int q = 0; q <= d; ++q) CHECK(mf(d - q, q) == static_cast<float>(md(d - q, q)));
-    CHECK(mf.get<1, 2>() == mf(1, 2));
+        for (int q = 0; q <= d; ++q) CHECK((*mf)(d - q, q) == static_cast<float>((*md)(d - q, q)));
+    CHECK(mf->get<1, 2>() == (*mf)(1, 2));
 
     // long double: computed in long double from the same double tables.
     std::vector<std::array<long double, 2>> pl;
     for (const auto& v : p) pl.push_back({v[0], v[1]});
     const auto ml = sm::moments<sm::four_point, 3>(pl);
     REQUIRE(ml);
-    CHECK(static_cast<double>(ml(2, 1)) == Approx(expected(2, 1)).epsilon(1e-14));
+    CHECK(static_cast<double>((*ml)(2, 1)) == Approx((*expected)(2, 1)).epsilon(1e-14));
 }
 
 TEST_CASE("moments: lower degrees are the leading moments of the higher ones") {
@@ -152,9 +152,9 @@ TEST_CASE("moments: lower degrees are the leading moments of the higher ones") {
         const auto low = sm::moments<scheme, 1>(p);
         REQUIRE(high);
         REQUIRE(low);
-        CHECK(low(0, 0) == high(0, 0));
-        CHECK(low(1, 0) == Approx(high(1, 0)).epsilon(1e-15));
-        CHECK(low(0, 1) == Approx(high(0, 1)).epsilon(1e-15));
+        CHECK((*low)(0, 0) == (*high)(0, 0));
+        CHECK((*low)(1, 0) == Approx((*high)(1, 0)).epsilon(1e-15));
+        CHECK((*low)(0, 1) == Approx((*high)(0, 1)).epsilon(1e-15));
     });
 }
 
@@ -165,8 +165,11 @@ TEST_CASE("moments: status of empty, non-finite and overflowing input") {
         const auto m = sm::moments<scheme, 2>(none);
         CHECK(m.status() == sm::status::no_points);
         CHECK_FALSE(m);
-        CHECK(m(0, 0) == 0);
+        CHECK((*m)(0, 0) == 0);
     });
+    const sm::moment_set<double, 2> zeros;  // what a result that is not ok holds
+    CHECK(zeros(0, 0) == 0);
+    CHECK(zeros.get<2, 0>() == 0);
     CHECK(sm::moments<sm::chaikin, 1>(static_cast<const double*>(nullptr), 0).status() == sm::status::no_points);
 
     const submoments_test::fp_traps_off traps_off;
@@ -215,7 +218,7 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         const auto m1 = sm::moments<scheme, 2>(one);
         REQUIRE(m1);
         for (int d = 0; d <= 2; ++d)
-            for (int q = 0; q <= d; ++q) CHECK(m1(d - q, q) == 0);
+            for (int q = 0; q <= d; ++q) CHECK((*m1)(d - q, q) == 0);
         // Two points: there and back along a segment, so every moment is exactly 0 (the region
         // is empty); the computed ones are rounding noise of the size of the terms, at most
         // about eps * |coordinates|^(d + 2).
@@ -226,17 +229,17 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         for (int d = 0; d <= scheme::max_degree; ++d, scale *= 5) {
             for (int q = 0; q <= d; ++q) {
                 CAPTURE(d, q);
-                CHECK(std::fabs(m2(d - q, q)) <= 1e-14 * scale);
+                CHECK(std::fabs((*m2)(d - q, q)) <= 1e-14 * scale);
             }
         }
         const std::vector<std::array<float, 2>> two_f = {{1, 2}, {3, 5}};
         const auto f2 = sm::moments<scheme, 2>(two_f);
         REQUIRE(f2);
-        CHECK(std::fabs(f2(2, 0)) <= 1e-14f * 625);
+        CHECK(std::fabs((*f2)(2, 0)) <= 1e-14f * 625);
 #if SUBMOMENTS_TEST_RATIONAL
         const auto e2 = sm::moments<scheme, scheme::max_degree>(test::to_rational(two));
         for (int d = 0; d <= scheme::max_degree; ++d)
-            for (int q = 0; q <= d; ++q) CHECK(e2(d - q, q) == 0);
+            for (int q = 0; q <= d; ++q) CHECK((*e2)(d - q, q) == 0);
 #endif
         // n < m: the doubled sequence is the same curve run twice.
         for (std::size_t n : {3u, 4u}) {
@@ -247,9 +250,9 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
             const auto b = sm::moments<scheme, 2>(twice);
             REQUIRE(a);
             REQUIRE(b);
-            CHECK(b(0, 0) == Approx(2 * a(0, 0)).epsilon(1e-13));
-            CHECK(b(2, 0) == Approx(2 * a(2, 0)).epsilon(1e-13));
-            CHECK(b(1, 1) == Approx(2 * a(1, 1)).margin(1e-13));
+            CHECK((*b)(0, 0) == Approx(2 * (*a)(0, 0)).epsilon(1e-13));
+            CHECK((*b)(2, 0) == Approx(2 * (*a)(2, 0)).epsilon(1e-13));
+            CHECK((*b)(1, 1) == Approx(2 * (*a)(1, 1)).margin(1e-13));
         }
     });
 }
@@ -259,10 +262,10 @@ TEST_CASE("moments: repeated points are allowed") {
     const std::vector<test::point> square = {{0, 0}, {0, 0}, {1, 0}, {1, 1}, {1, 1}, {1, 1}, {0, 1}};
     const auto m = sm::moments<sm::linear, 2>(square);
     REQUIRE(m);
-    CHECK(m(0, 0) == Approx(1));
-    CHECK(m(1, 0) == Approx(0.5));
-    CHECK(m(2, 0) == Approx(1.0 / 3));
-    CHECK(m(1, 1) == Approx(0.25));
+    CHECK((*m)(0, 0) == Approx(1));
+    CHECK((*m)(1, 0) == Approx(0.5));
+    CHECK((*m)(2, 0) == Approx(1.0 / 3));
+    CHECK((*m)(1, 1) == Approx(0.25));
 }
 
 // The B-spline schemes evaluate degrees >= 1 by Gauss quadrature per facet: it must agree with
@@ -355,8 +358,8 @@ TEST_CASE("moments: no heap allocation for float and double") {
     const std::size_t before = allocations;
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        sink += sm::moments<scheme, scheme::max_degree>(p)(0, 0);
-        sink += sm::moments<scheme, 2>(f)(0, 0);
+        sink += (*sm::moments<scheme, scheme::max_degree>(p))(0, 0);
+        sink += (*sm::moments<scheme, 2>(f))(0, 0);
     });
     const std::size_t after = allocations;
     CHECK(after == before);
@@ -409,17 +412,17 @@ void measure(const std::vector<test::point>& curve, double dx, double dy, worst&
     REQUIRE(centroid);
     REQUIRE(m);
     REQUIRE(c);
-    const mpq_class a = e(0, 0);
-    const mpq_class exact_center[2] = {e(1, 0) / a, e(0, 1) / a};
-    const mpq_class mu[3] = {e(2, 0) - exact_center[0] * e(1, 0), e(1, 1) - exact_center[0] * e(0, 1),
-                             e(0, 2) - exact_center[1] * e(0, 1)};
+    const mpq_class a = (*e)(0, 0);
+    const mpq_class exact_center[2] = {(*e)(1, 0) / a, (*e)(0, 1) / a};
+    const mpq_class mu[3] = {(*e)(2, 0) - exact_center[0] * (*e)(1, 0), (*e)(1, 1) - exact_center[0] * (*e)(0, 1),
+                             (*e)(0, 2) - exact_center[1] * (*e)(0, 1)};
     const double diameter = size_of(curve);
 
     const auto error = [](T got, const mpq_class& exact) {
         return std::fabs(mpq_class(mpq_class(static_cast<double>(got)) - exact).get_d());
     };
     const double abs_area = std::fabs(a.get_d());
-    for (T got : {raw(0, 0), *area, m->mass, c->area}) w.area = std::max(w.area, error(got, a) / abs_area);
+    for (T got : {(*raw)(0, 0), *area, m->mass, c->area}) w.area = std::max(w.area, error(got, a) / abs_area);
 
     // The centroid may be off by the rounding of the exact centroid to T, plus the bound.
     for (int i = 0; i < 2; ++i) {
@@ -438,7 +441,7 @@ void measure(const std::vector<test::point>& curve, double dx, double dy, worst&
     const double r = std::max(std::fabs(exact_center[0].get_d()), std::fabs(exact_center[1].get_d())) + diameter;
     double power = 1;
     for (int d = 0; d <= 2; ++d, power *= r) {
-        for (int j = 0; j <= d; ++j) w.raw = std::max(w.raw, error(raw(d - j, j), e(d - j, j)) / (abs_area * power));
+        for (int j = 0; j <= d; ++j) w.raw = std::max(w.raw, error((*raw)(d - j, j), (*e)(d - j, j)) / (abs_area * power));
     }
 }
 

@@ -130,12 +130,12 @@ TEST_CASE("rational: the paper's Chaikin example with repeated points") {
                                    {0, 0},  {0, 0},  {frac(-1, 2), frac(1, 2)}, {-1, 0}};
     const auto m = sm::moments<sm::chaikin, 2>(p);
     REQUIRE(m);
-    CHECK(m(0, 0) == frac(11, 8));
-    CHECK(m(1, 0) / m(0, 0) == 0);
-    CHECK(m(0, 1) / m(0, 0) == frac(-21, 110));
-    CHECK(m(2, 0) == frac(2161, 8960));
-    CHECK(m(1, 1) == 0);
-    CHECK(m(0, 2) == frac(1607, 8960));
+    CHECK((*m)(0, 0) == frac(11, 8));
+    CHECK((*m)(1, 0) / (*m)(0, 0) == 0);
+    CHECK((*m)(0, 1) / (*m)(0, 0) == frac(-21, 110));
+    CHECK((*m)(2, 0) == frac(2161, 8960));
+    CHECK((*m)(1, 1) == 0);
+    CHECK((*m)(0, 2) == frac(1607, 8960));
     const auto mp = sm::mass_properties<sm::chaikin>(p);
     REQUIRE(mp);
     CHECK(mp->mu20 == frac(118855, 492800));
@@ -160,11 +160,11 @@ TEST_CASE("rational: moments(subdivide(P)) == moments(P) exactly, every scheme a
             REQUIRE(b);
             INFO(scheme::name << ", n = " << n);
             for (int d = 0; d <= D; ++d)
-                for (int k = 0; k <= d; ++k) CHECK(b(d - k, k) == a(d - k, k));
+                for (int k = 0; k <= d; ++k) CHECK((*b)(d - k, k) == (*a)(d - k, k));
             if (n <= 3) {
                 const auto c = sm::moments<scheme, D>(sm::subdivide<scheme>(once));
-                CHECK(c(D, 0) == a(D, 0));
-                CHECK(c(0, D) == a(0, D));
+                CHECK((*c)(D, 0) == (*a)(D, 0));
+                CHECK((*c)(0, D) == (*a)(0, D));
             }
         }
     });
@@ -185,7 +185,7 @@ void check_against_segments(Make&& make, std::initializer_list<std::size_t> size
             REQUIRE(moments);
             INFO(scheme::name << ", n = " << n);
             for (int d = 0; d <= 3; ++d)
-                for (int k = 0; k <= d; ++k) CHECK(moments(d - k, k) == test::segment_moment(segments, d - k, k));
+                for (int k = 0; k <= d; ++k) CHECK((*moments)(d - k, k) == test::segment_moment(segments, d - k, k));
         }
     };
     check(sm::linear{}, 2);
@@ -217,15 +217,15 @@ TEST_CASE("rational: translation, rotation, reversal and scaling follow the form
         for (auto& v : moved) v = {v[0] + tx, v[1] + ty};
         const auto mt = sm::moments<scheme, D>(moved);
         for (int d = 0; d <= D; ++d)
-            for (int k = 0; k <= d; ++k) CHECK(mt(d - k, k) == translated_moment(m, d - k, k, tx, ty));
-        CHECK(mt(1, 1) == m(1, 1) + tx * m(0, 1) + ty * m(1, 0) + tx * ty * m(0, 0));
+            for (int k = 0; k <= d; ++k) CHECK((*mt)(d - k, k) == translated_moment(*m, d - k, k, tx, ty));
+        CHECK((*mt)(1, 1) == (*m)(1, 1) + tx * (*m)(0, 1) + ty * (*m)(1, 0) + tx * ty * (*m)(0, 0));
 
         // Rotation by 90 degrees: (x, y) -> (-y, x) gives M'_{p,q} = (-1)^p M_{q,p}.
         std::vector<qpoint> turned = p;
         for (auto& v : turned) v = {-v[1], v[0]};
         const auto mr = sm::moments<scheme, D>(turned);
         for (int d = 0; d <= D; ++d)
-            for (int k = 0; k <= d; ++k) CHECK(mr(d - k, k) == ((d - k) % 2 ? -1 : 1) * m(k, d - k));
+            for (int k = 0; k <= d; ++k) CHECK((*mr)(d - k, k) == ((d - k) % 2 ? -1 : 1) * (*m)(k, d - k));
 
         // Rotation with cos = 3/5, sin = 4/5, degree <= 2 written out.
         const mpq_class c = frac(3, 5);
@@ -233,12 +233,12 @@ TEST_CASE("rational: translation, rotation, reversal and scaling follow the form
         std::vector<qpoint> rotated = p;
         for (auto& v : rotated) v = {c * v[0] - s * v[1], s * v[0] + c * v[1]};
         const auto mq = sm::moments<scheme, 2>(rotated);
-        CHECK(mq(0, 0) == m(0, 0));
-        CHECK(mq(1, 0) == c * m(1, 0) - s * m(0, 1));
-        CHECK(mq(0, 1) == s * m(1, 0) + c * m(0, 1));
-        CHECK(mq(2, 0) == c * c * m(2, 0) - 2 * c * s * m(1, 1) + s * s * m(0, 2));
-        CHECK(mq(1, 1) == c * s * m(2, 0) + (c * c - s * s) * m(1, 1) - c * s * m(0, 2));
-        CHECK(mq(0, 2) == s * s * m(2, 0) + 2 * c * s * m(1, 1) + c * c * m(0, 2));
+        CHECK((*mq)(0, 0) == (*m)(0, 0));
+        CHECK((*mq)(1, 0) == c * (*m)(1, 0) - s * (*m)(0, 1));
+        CHECK((*mq)(0, 1) == s * (*m)(1, 0) + c * (*m)(0, 1));
+        CHECK((*mq)(2, 0) == c * c * (*m)(2, 0) - 2 * c * s * (*m)(1, 1) + s * s * (*m)(0, 2));
+        CHECK((*mq)(1, 1) == c * s * (*m)(2, 0) + (c * c - s * s) * (*m)(1, 1) - c * s * (*m)(0, 2));
+        CHECK((*mq)(0, 2) == s * s * (*m)(2, 0) + 2 * c * s * (*m)(1, 1) + c * c * (*m)(0, 2));
 
         // Reversal negates, scaling by 3 multiplies by 3^(p+q+2).
         const auto mv = sm::moments<scheme, D>(test::reversed(p));
@@ -249,8 +249,8 @@ TEST_CASE("rational: translation, rotation, reversal and scaling follow the form
             mpq_class factor = 9;
             for (int i = 0; i < d; ++i) factor *= 3;
             for (int k = 0; k <= d; ++k) {
-                CHECK(mv(d - k, k) == -m(d - k, k));
-                CHECK(mb(d - k, k) == factor * m(d - k, k));
+                CHECK((*mv)(d - k, k) == -(*m)(d - k, k));
+                CHECK((*mb)(d - k, k) == factor * (*m)(d - k, k));
             }
         }
     });
@@ -267,7 +267,7 @@ TEST_CASE("rational: n = 1, n = 2 and n < m") {
             const auto m = sm::moments<scheme, 2>(p);
             REQUIRE(m);
             for (int d = 0; d <= 2; ++d)
-                for (int k = 0; k <= d; ++k) CHECK(m(d - k, k) == 0);
+                for (int k = 0; k <= d; ++k) CHECK((*m)(d - k, k) == 0);
             CHECK(sm::centroid<scheme>(p).status() == sm::status::zero_area);
         }
         // n < m: the doubled sequence runs the same curve twice.
@@ -277,7 +277,7 @@ TEST_CASE("rational: n = 1, n = 2 and n < m") {
         const auto a = sm::moments<scheme, 2>(p);
         const auto b = sm::moments<scheme, 2>(twice);
         for (int d = 0; d <= 2; ++d)
-            for (int k = 0; k <= d; ++k) CHECK(b(d - k, k) == 2 * a(d - k, k));
+            for (int k = 0; k <= d; ++k) CHECK((*b)(d - k, k) == 2 * (*a)(d - k, k));
     });
     CHECK(sm::moments<sm::chaikin, 1>(std::vector<qpoint>{}).status() == sm::status::no_points);
 }
@@ -346,7 +346,7 @@ TEST_CASE("rational: many distinct prime denominators, exact and fast") {
         const auto a = sm::moments<scheme, D>(p);
         const auto b = sm::moments<scheme, D>(sm::subdivide<scheme>(p));
         for (int d = 0; d <= D; ++d)
-            for (int k = 0; k <= d; ++k) CHECK(b(d - k, k) == a(d - k, k));
+            for (int k = 0; k <= d; ++k) CHECK((*b)(d - k, k) == (*a)(d - k, k));
     });
     // n = 800 used to take seconds (every product of numbers over one common denominator of
     // about 20000 bits); now tens of milliseconds.
@@ -356,5 +356,5 @@ TEST_CASE("rational: many distinct prime denominators, exact and fast") {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     REQUIRE(m);
     CHECK(seconds < 2.0);
-    CHECK(m(0, 0) == test::segment_moment(test::bspline_segments(big, 4), 0, 0));
+    CHECK((*m)(0, 0) == test::segment_moment(test::bspline_segments(big, 4), 0, 0));
 }

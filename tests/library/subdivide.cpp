@@ -124,7 +124,7 @@ TEST_CASE("subdivide: keeps the moments (double)") {
             REQUIRE(a);
             REQUIRE(b);
             for (int d = 0; d <= 2; ++d)
-                for (int q = 0; q <= d; ++q) CHECK(b(d - q, q) == Approx(a(d - q, q)).margin(1e-13));
+                for (int q = 0; q <= d; ++q) CHECK((*b)(d - q, q) == Approx((*a)(d - q, q)).margin(1e-13));
         }
     });
 }
@@ -142,8 +142,8 @@ TEST_CASE("subdivide: polygons of repeated subdivision converge to the moments a
             for (int k = 1; k <= 8; ++k) {
                 p = sm::subdivide<scheme>(p);
                 const auto polygon = test::polygon_moments(p);
-                const double error[2] = {std::fabs(polygon[0] - limit(0, 0)) / limit(0, 0),
-                                         std::fabs(polygon[3] - limit(2, 0)) / limit(2, 0)};
+                const double error[2] = {std::fabs(polygon[0] - (*limit)(0, 0)) / (*limit)(0, 0),
+                                         std::fabs(polygon[3] - (*limit)(2, 0)) / (*limit)(2, 0)};
                 if (k >= 6) {
                     INFO(scheme::name << " step " << k << ": errors " << error[0] << ", " << error[1]);
                     CHECK(error[0] / previous[0] == Approx(0.25).margin(0.03));

@@ -46,7 +46,7 @@ int main() {
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         const auto m = submoments::moments<scheme, scheme::max_degree>(box);
-        check(static_cast<bool>(m) && m(0, 0) > 0, "every scheme gives a positive area");
+        check(static_cast<bool>(m) && (*m)(0, 0) > 0, "every scheme gives a positive area");
         ++schemes;
     });
     check(schemes == 7, "seven schemes");
@@ -57,8 +57,8 @@ int main() {
     const int n = 4;
     const std::size_t size = xy.size() / 2;
     using submoments::linear;
-    check(submoments::moments<linear, 2>(xy.data(), n)(0, 0) == 8.0f, "moments (float*, int)");
-    check(submoments::moments<linear, 2>(xy.data(), size)(0, 0) == 8.0f, "moments (float*, size_t)");
+    check((*submoments::moments<linear, 2>(xy.data(), n))(0, 0) == 8.0f, "moments (float*, int)");
+    check(submoments::moments<linear, 2>(xy.data(), size)->get<0, 0>() == 8.0f, "moments (float*, size_t)");
     check(*submoments::area<linear>(xy.data(), n) == 8.0f, "area (float*, int)");
     check(*submoments::area<linear>(xy.data(), size) == 8.0f, "area (float*, size_t)");
     check((*submoments::centroid<linear>(xy.data(), n))[0] == 0.0f, "centroid (float*, int)");
