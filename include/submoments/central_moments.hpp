@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cstddef>
 
+#include "detail/local_centroid.hpp"
 #include "moments.hpp"
 
 namespace submoments {
@@ -42,23 +43,15 @@ template <class T, int D, class C>
 result<central_moment_set<T, D>> central_from(const local_moments<C, D>& local) {
     static_assert(D >= 1, "submoments: central moments need D >= 1 (the centroid)");
     using R = result<central_moment_set<T, D>>;
-    if (local.state != status::ok) return R(local.state);
-    const C& a = local(0, 0);
-    if (local.degenerate()) return R(status::zero_area);
-    const C cx = local(1, 0) / a;
-    const C cy = local(0, 1) / a;
+    const auto c = local_centroid<T>(local);
+    if (c.state != status::ok) return R(c.state);
     C mu[moment_count(D)];
-    shift_moments<D>(local.m, C(-cx), C(-cy), mu);
-    mu[moment_index(0, 0)] = a;
+    shift_moments<D>(local.m, C(-c.x), C(-c.y), mu);
+    mu[moment_index(0, 0)] = local(0, 0);
     mu[moment_index(1, 0)] = 0;
     mu[moment_index(0, 1)] = 0;
     central_moment_set<T, D> r;
-    const C center[2] = {local.ref_x + cx, local.ref_y + cy};
-    for (int i = 0; i < 2; ++i) {
-        if (!evaluator<T>::finite(center[i]) || !evaluator<T>::narrow(center[i], r.centroid[i])) {
-            return R(status::zero_area);  // the area is so small that the center overflows
-        }
-    }
+    r.centroid = c.center;
     for (int i = 0; i < moment_count(D); ++i) {
         if (!evaluator<T>::finite(mu[i]) || !evaluator<T>::narrow(mu[i], r.values[static_cast<std::size_t>(i)])) {
             return R(status::non_finite_input);
@@ -77,8 +70,8 @@ result<central_moment_set<T, D>> central_from(const local_moments<C, D>& local) 
 /// Floating point: computed in the frame of a reference point near the curve and shifted by the
 /// centroid in that frame, so far-translated curves keep their precision.
 /// Status as for centroid(): no_points when empty; non_finite_input when a coordinate is NaN
-/// or infinite or a moment overflows T; zero_area when the area is zero (exactly, for
-/// mpq_class; within the rounding of its own computation, for floating point).
+/// or infinite or a moment overflows T; zero_area when there is no area to divide by (see
+/// status::zero_area).
 template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto central_moments(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, D>(points);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "detail/local_centroid.hpp"
 #include "moments.hpp"
 
 namespace submoments {
@@ -36,13 +37,13 @@ namespace detail {
 template <class T, class C>
 result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& density) {
     using R = result<mass_data<T>>;
-    if (local.state != status::ok) return R(local.state);
-    if (!evaluator<T>::finite(density)) return R(status::non_finite_input);
-    C a = local(0, 0);
-    if (local.degenerate()) return R(status::zero_area);
+    if (local.state == status::ok && !evaluator<T>::finite(density)) return R(status::non_finite_input);
+    const auto c = local_centroid<T>(local);
+    if (c.state != status::ok) return R(c.state);
     // Central moments straight from the local frame (no shift to the origin and back).
-    const C cx = local(1, 0) / a;
-    const C cy = local(0, 1) / a;
+    const C& cx = c.x;
+    const C& cy = c.y;
+    C a = local(0, 0);
     C mu20 = local(2, 0) - cx * local(1, 0);
     C mu11 = local(1, 1) - cx * local(0, 1);
     C mu02 = local(0, 2) - cy * local(0, 1);
@@ -56,24 +57,22 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
     C smaller;
     C angle;
     evaluator<T>::principal_axes(mu20, mu11, mu02, larger, smaller, angle);
-    const C values[] = {density * a, local.ref_x + cx, local.ref_y + cy, density * (mu20 + mu02),
-                        mu20, mu11, mu02, larger, smaller, angle};
-    T out[10];
-    for (int i = 0; i < 10; ++i) {
-        const bool center = i == 1 || i == 2;  // overflows only when the area is nearly zero
+    const C values[] = {density * a, density * (mu20 + mu02), mu20, mu11, mu02, larger, smaller, angle};
+    T out[8];
+    for (int i = 0; i < 8; ++i) {
         if (!evaluator<T>::finite(values[i]) || !evaluator<T>::narrow(values[i], out[i])) {
-            return R(center ? status::zero_area : status::non_finite_input);
+            return R(status::non_finite_input);
         }
     }
     mass_data<T> m;
     m.mass = out[0];
-    m.center = {out[1], out[2]};
-    m.rotational_inertia = out[3];
-    m.mu20 = out[4];
-    m.mu11 = out[5];
-    m.mu02 = out[6];
-    m.principal_moments = {out[7], out[8]};
-    m.principal_angle = out[9];
+    m.center = c.center;
+    m.rotational_inertia = out[1];
+    m.mu20 = out[2];
+    m.mu11 = out[3];
+    m.mu02 = out[4];
+    m.principal_moments = {out[5], out[6]};
+    m.principal_angle = out[7];
     return R(m);
 }
 
@@ -95,11 +94,9 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
 /// from a compound body); zero gives zero mass and inertia.
 ///
 /// Status: no_points when empty; non_finite_input when a coordinate or the density is NaN or
-/// infinite, or a result overflows T; zero_area when the signed area is zero (exactly, for
-/// mpq_class; within the rounding bound of its computation for float and double, e.g. for
-/// collinear control points), or so small that the center overflows. Floating point: central
-/// moments are formed about a reference point near the curve, so far-translated curves keep
-/// their precision.
+/// infinite, or a result overflows T; zero_area when there is no area to divide by (see
+/// status::zero_area). Floating point: central moments are formed about a reference point near
+/// the curve, so far-translated curves keep their precision.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto mass_properties(const Points& points, const detail::coordinate_t<Points>& density = 1) {
     const auto local = detail::evaluate_local<Scheme, 2>(points);

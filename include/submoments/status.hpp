@@ -16,10 +16,13 @@ enum class status {
     /// or double coordinates of size 1e80, whose second moments do).
     /// Either way the input cannot be evaluated in T; convert to double or mpq_class.
     non_finite_input,
-    /// centroid, central_moments or mass_properties: there is no area to divide by. Exactly zero
-    /// for mpq_class; for float and double, |area| at or below the rounding bound of its own
-    /// computation (collinear or coincident control points, for instance), or so small that
-    /// the centroid overflows. The value is never a centroid made of rounding noise.
+    /// centroid, central_moments or mass_properties: there is no area to divide by, so no
+    /// division by zero (nor by rounding noise) happens. For mpq_class the area is exactly zero;
+    /// for float and double, |area| is at or below the rounding bound of its own computation (a
+    /// small multiple of eps times the sum of the magnitudes of the terms that make it up;
+    /// collinear or coincident control points, for instance), or so small that the centroid
+    /// overflows. The value is never a centroid made of rounding noise. area() and moments()
+    /// report a zero area as a valid value, never as this status.
     zero_area,
 };
 

@@ -1,5 +1,8 @@
 #include <submoments/mass_properties.hpp>
 
+#include <submoments/central_moments.hpp>
+#include <submoments/centroid.hpp>
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -113,6 +116,18 @@ TEST_CASE("mass_properties: status of empty, non-finite and zero-area input") {
     const submoments_test::fp_traps_off traps_off;
     const float xy[] = {0, 0, 1, 0, 1, HUGE_VALF};
     CHECK(sm::mass_properties<sm::four_point>(xy, 3).status() == sm::status::non_finite_input);
+}
+
+TEST_CASE("mass_properties: a center beyond the range of T is zero_area, as for centroid") {
+    // A float figure eight whose lobes nearly cancel: the centroid, about -4 s / (3e-5), lies
+    // beyond the range of float, and so does the mass, the net area 1e-5 s^2. The center is
+    // checked first, in all three functions.
+    const float s = 1e34f;
+    const float t = s * (1 + 1e-5f);
+    const std::vector<std::array<float, 2>> eight = {{0, 0}, {s, -s}, {s, s}, {0, 0}, {-t, -s}, {-t, s}};
+    CHECK(sm::centroid<sm::linear>(eight).status() == sm::status::zero_area);
+    CHECK(sm::central_moments<sm::linear, 2>(eight).status() == sm::status::zero_area);
+    CHECK(sm::mass_properties<sm::linear>(eight).status() == sm::status::zero_area);
 }
 
 TEST_CASE("mass_properties: collinear points off the axes are zero_area, a thin sliver is not") {
