@@ -26,6 +26,7 @@ void register_scheme() {
                     state.SkipWithError(submoments::describe(r.status()));
                     return;
                 }
+                state.counters["m"] = Scheme::support;  // for the ratios script's list of schemes
                 state.counters["err"] = static_cast<double>(mass_error(*r, reference_mass<Scheme>(points), diameter(points)));
             });
     }

@@ -28,8 +28,14 @@ const char* usage =
     "which every evaluator takes like a built-in one, and DIR/NAME_exact.hpp its exact table\n"
     "(for mpq_class points). --tensors also writes the paper's per-facet tensors (test data).\n"
     "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own).\n"
-    "Families: dual-three-point, four-point, dual-c2-four-point, six-point. Weights and\n"
-    "tensions are integers or fractions such as -1/16.\n";
+    "Weights and tensions are integers or fractions such as -1/16.\n";
+
+std::string family_names() {
+    std::string names;
+    for (const auto& f : submoments::scheme_families())
+        names += (names.empty() ? "" : ", ") + std::string(f.name) + " (default " + std::string(f.tension) + ")";
+    return names;
+}
 
 [[noreturn]] void fail(const std::string& message) {
     std::cerr << "submoments-generate: error: " << message << "\n";
@@ -86,7 +92,7 @@ options parse(int argc, char** argv) {
             if (d.size() != 1 || d[0] < '0' || d[0] > '4') fail("--degree takes 0 to 4, not \"" + d + "\"");
             o.degree = d[0] - '0';
         } else if (arg == "--help" || arg == "-h") {
-            std::cout << usage;
+            std::cout << usage << "Families: " << family_names() << ".\n";
             std::exit(0);
         } else fail("unknown option \"" + arg + "\"\n" + usage);
     }
@@ -112,8 +118,7 @@ generator::scheme_spec custom_scheme(const options& o) {
     if (!o.family.empty()) {
         if (!o.mask_text.empty()) fail("give --family and --tension, or --mask, not both");
         const submoments::scheme_family* family = submoments::find_family(o.family);
-        if (!family) fail("unknown family \"" + o.family + "\"; the families are dual-three-point, four-point, "
-                          "dual-c2-four-point, six-point");
+        if (!family) fail("unknown family \"" + o.family + "\"; the families are " + family_names());
         if (o.tension.empty()) fail("--family needs --tension (the default of " + o.family + " is " +
                                     std::string(family->tension) + ")");
         const auto omega = submoments::parse_rational(o.tension);

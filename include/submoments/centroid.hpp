@@ -10,6 +10,16 @@
 
 namespace submoments {
 
+namespace detail {
+
+template <class T, class C, int D>
+result<std::array<T, 2>> centroid_from(const local_moments<C, D>& local) {
+    const auto c = local_centroid<T>(local);
+    return c.state == status::ok ? result<std::array<T, 2>>(c.center) : result<std::array<T, 2>>(c.state);
+}
+
+}  // namespace detail
+
 /// The centroid (M_{1,0} / M_{0,0}, M_{0,1} / M_{0,0}) of the region enclosed by the limit curve
 /// of `Scheme` on the closed control polygon `points` (points as for moments()).
 /// The same for either orientation; for a self-intersecting curve, the centroid of the
@@ -19,8 +29,7 @@ namespace submoments {
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto centroid(const Points& points) {
     using T = typename detail::point_access<Points>::value_type;
-    const auto c = detail::local_centroid<T>(detail::evaluate_local<Scheme, 1>(points));
-    return c.state == status::ok ? result<std::array<T, 2>>(c.center) : result<std::array<T, 2>>(c.state);
+    return detail::centroid_from<T>(detail::evaluate_local<Scheme, 1>(points));
 }
 
 /// The same for n points stored interleaved as x0, y0, x1, y1, ...

@@ -176,9 +176,9 @@ auto moments(const custom_scheme& s, const Points& points) {
 /// area<Scheme>(points) for a scheme solved at run time (no_table as for moments).
 template <class Points, class = detail::enable_if_range<Points>>
 auto area(const custom_scheme& s, const Points& points) {
-    const auto r = moments<0>(s, points);
+    const auto m = moments<0>(s, points);
     using T = typename detail::point_access<Points>::value_type;
-    return r ? result<T>(r(0, 0)) : result<T>(r.status());
+    return m ? result<T>((*m)(0, 0)) : result<T>(m.status());
 }
 
 /// centroid<Scheme>(points) for a scheme solved at run time (no_table as for moments).

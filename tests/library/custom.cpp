@@ -61,7 +61,7 @@ void require_same_moments(const A& a, const B& b) {
     for (int d = 0; d <= D; ++d)
         for (int q = 0; q <= d; ++q) {
             INFO("M_{" << d - q << "," << q << "}");
-            CHECK(a(d - q, q) == b(d - q, q));
+            CHECK((*a)(d - q, q) == (*b)(d - q, q));
         }
 }
 
@@ -121,7 +121,7 @@ TEST_CASE("custom: the dual three-point scheme at -1/48 is the quartic B-spline 
         for (int d = 0; d <= 3; ++d)
             for (int q = 0; q <= d; ++q) {
                 INFO("n = " << n << ", M_{" << d - q << "," << q << "}");
-                CHECK(m(d - q, q) == test::segment_moment(segments, d - q, q));
+                CHECK((*m)(d - q, q) == test::segment_moment(segments, d - q, q));
             }
     }
 }
@@ -161,7 +161,7 @@ TEST_CASE("custom: run-time forms equal the built-in tables at the default tensi
             // Relative to |A| R^(p+q), R the distance from the origin (about 1.04e6).
             for (int d = 0; d <= 2; ++d)
                 for (int q = 0; q <= d; ++q)
-                    CHECK(std::fabs(a(d - q, q) - b(d - q, q)) <= 1e-13 * std::fabs(b(0, 0)) * std::pow(1.2e6, d));
+                    CHECK(std::fabs((*a)(d - q, q) - (*b)(d - q, q)) <= 1e-13 * std::fabs((*b)(0, 0)) * std::pow(1.2e6, d));
         }
     });
 }
