@@ -126,6 +126,7 @@ inline custom_scheme solve_scheme(const std::vector<mpq_class>& mask, int max_de
     for (std::size_t k = 0; k < t.term_count(); ++k) coefficients.push_back(detail::nearest_double(t.coefficient(k)));
     s.table_ = detail::runtime_table::from_layout(t.support, t.max_degree, t.term_begin.data(), t.term_offsets.data(),
                                                  t.width(), coefficients.data());
+    s.table_.bspline_order = s.bspline_order_;
     mpz_class common = 1;
     for (const auto& a : s.mask_) mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), a.get_den().get_mpz_t());
     s.mask_denominator_ = common.get_si();  // at most 2^20: the solver refuses larger ones
@@ -154,7 +155,7 @@ struct custom_source {
 template <int D, class Points>
 auto custom_local(const custom_scheme& s, const Points& points) {
     static_assert(D >= 0 && D <= runtime_max_degree, "submoments: run-time schemes have degrees 0 to 3");
-    using T = typename point_access<Points>::value_type;
+    using T = coordinate_t<Points>;
     if (!s || D > s.max_degree()) {
         local_moments<typename evaluator<T>::compute, D> none;
         none.state = status::no_table;
@@ -169,7 +170,7 @@ auto custom_local(const custom_scheme& s, const Points& points) {
 /// types, and no_table when `s` holds no scheme or D > s.max_degree().
 template <int D, class Points, class = detail::enable_if_range<Points>>
 auto moments(const custom_scheme& s, const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::make_moment_set<T, D>(detail::custom_local<D>(s, points));
 }
 
@@ -177,21 +178,21 @@ auto moments(const custom_scheme& s, const Points& points) {
 template <class Points, class = detail::enable_if_range<Points>>
 auto area(const custom_scheme& s, const Points& points) {
     const auto m = moments<0>(s, points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return m ? result<T>((*m)(0, 0)) : result<T>(m.status());
 }
 
 /// centroid<Scheme>(points) for a scheme solved at run time (no_table as for moments).
 template <class Points, class = detail::enable_if_range<Points>>
 auto centroid(const custom_scheme& s, const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::centroid_from<T>(detail::custom_local<1>(s, points));
 }
 
 /// central_moments<Scheme, D>(points) for a scheme solved at run time (no_table as for moments).
 template <int D, class Points, class = detail::enable_if_range<Points>>
 auto central_moments(const custom_scheme& s, const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::central_from<T, D>(detail::custom_local<D>(s, points));
 }
 
@@ -199,7 +200,7 @@ auto central_moments(const custom_scheme& s, const Points& points) {
 /// moments).
 template <class Points, class = detail::enable_if_range<Points>>
 auto mass_properties(const custom_scheme& s, const Points& points, const detail::coordinate_t<Points>& density = 1) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::mass_data_from<T>(detail::custom_local<2>(s, points), C(density));
 }
@@ -207,8 +208,7 @@ auto mass_properties(const custom_scheme& s, const Points& points, const detail:
 /// subdivide<Scheme>(points) for a scheme solved at run time; empty when `s` holds no scheme.
 template <class Points, class = detail::enable_if_range<Points>>
 auto subdivide(const custom_scheme& s, const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
-    if (!s) return std::vector<std::array<T, 2>>{};
+    if (!s) return decltype(detail::subdivide_with(s.mask_numerators().data(), 1, 2, points)){};
     return detail::subdivide_with(s.mask_numerators().data(), s.mask_denominator(), s.support(), points);
 }
 

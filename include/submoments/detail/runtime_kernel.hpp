@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "chunk_frame.hpp"
 #include "contract.hpp"
+#include "gauss_kernel.hpp"
 #include "moment_index.hpp"
 #include "simd.hpp"
 
@@ -33,6 +36,20 @@ struct runtime_group {
     std::uint32_t first = 0;
 };
 
+/// sum over j < c of coefficient[j] * y[j] (and of |coefficient[j]| |y[j]|), unrolled.
+template <int c, bool with_magnitude, class V, int... j>
+SUBMOMENTS_KERNEL_INLINE void sum_run_of(const double* coefficient, const double* y, V& sum, V& magnitude_sum,
+                                        std::integer_sequence<int, j...>) {
+    V leaf[c];
+    (load(leaf[j], y + j), ...);
+    ((sum += coefficient[j] * leaf[j]), ...);
+    if constexpr (with_magnitude) {
+        V leaf_magnitude[c];
+        (absolute(leaf_magnitude[j], leaf[j]), ...);
+        ((magnitude_sum += std::fabs(coefficient[j]) * leaf_magnitude[j]), ...);
+    }
+}
+
 /// A double global form regrouped for the kernel.
 struct runtime_table {
     static constexpr int support = runtime_max_support;  // the frame's, not the scheme's
@@ -40,6 +57,8 @@ struct runtime_table {
     static constexpr bool quadrature = false;
     int scheme_support = 0;
     int max_degree = -1;
+    /// m when the facets are uniform B-spline pieces: degrees >= 1 by quadrature, as for tags.
+    int bspline_order = 0;
     std::size_t area_terms = 0;                 // terms of M_{0,0}, for its rounding bound
     std::vector<runtime_group> groups;
     std::vector<std::uint32_t> moment_groups;   // groups of moment mu: [moment_groups[mu], [mu + 1])
@@ -75,6 +94,10 @@ struct runtime_table {
                     t.groups.push_back(g);
                     begin = k;
                 }
+                // Groups with the same number of leaves together: the kernel's switch on that
+                // number then takes the same branch many times in a row.
+                std::stable_sort(t.groups.begin() + t.moment_groups.back(), t.groups.end(),
+                                 [](const runtime_group& a, const runtime_group& b) { return a.leaves < b.leaves; });
                 t.moment_groups.push_back(static_cast<std::uint32_t>(t.groups.size()));
             }
         }
@@ -96,19 +119,21 @@ struct runtime_table {
                     load(f, frame + g.factor[i]);
                     prefix *= f;
                 }
-                const double* c = coefficients.data() + g.first;
+                const double* coefficient = coefficients.data() + g.first;
                 const double* y = frame + y_start + g.leaf;
                 V sum{};
                 V magnitude_sum{};
-                for (int j = 0; j < g.leaves; ++j) {
-                    V leaf;
-                    load(leaf, y + j);
-                    sum += c[j] * leaf;
-                    if constexpr (d == 0) {
-                        V leaf_magnitude;
-                        absolute(leaf_magnitude, leaf);
-                        magnitude_sum += std::fabs(c[j]) * leaf_magnitude;
-                    }
+                switch (g.leaves) {  // unrolled for each count: a loop of varying length mispredicts its exit
+#define SUBMOMENTS_DETAIL_LEAVES(c) \
+    case c: sum_run_of<c, d == 0>(coefficient, y, sum, magnitude_sum, std::make_integer_sequence<int, c>{}); break;
+                    SUBMOMENTS_DETAIL_LEAVES(1) SUBMOMENTS_DETAIL_LEAVES(2) SUBMOMENTS_DETAIL_LEAVES(3)
+                    SUBMOMENTS_DETAIL_LEAVES(4) SUBMOMENTS_DETAIL_LEAVES(5) SUBMOMENTS_DETAIL_LEAVES(6)
+                    SUBMOMENTS_DETAIL_LEAVES(7) SUBMOMENTS_DETAIL_LEAVES(8) SUBMOMENTS_DETAIL_LEAVES(9)
+                    SUBMOMENTS_DETAIL_LEAVES(10) SUBMOMENTS_DETAIL_LEAVES(11) SUBMOMENTS_DETAIL_LEAVES(12)
+                    SUBMOMENTS_DETAIL_LEAVES(13) SUBMOMENTS_DETAIL_LEAVES(14) SUBMOMENTS_DETAIL_LEAVES(15)
+                    SUBMOMENTS_DETAIL_LEAVES(16)
+#undef SUBMOMENTS_DETAIL_LEAVES
+                    default: break;
                 }
                 into += prefix * sum;
                 if constexpr (d == 0) {
@@ -131,16 +156,29 @@ struct runtime_table {
     }
 };
 
+/// The B-spline orders whose quadrature kernels run-time schemes use (compiled per order).
+inline constexpr int runtime_quadrature_orders = 6;
+
 /// The chunk kernels of a run-time table through degree D (D <= its max_degree).
 template <int D>
 struct runtime_kernels {
     static constexpr int support = runtime_table::support;
-    static constexpr bool quadrature = false;
     const runtime_table& table;
+    /// Degrees >= 1 by quadrature (then their factor 1/(p+1) comes last, as for tags).
+    bool quadrature = D > 0 && table.bspline_order >= 2 && table.bspline_order <= runtime_quadrature_orders;
 
     template <isa Level, class V>
     SUBMOMENTS_KERNEL_INLINE void chunk(const chunk_frame<support>& frame, int count, chunk_result& r) const {
         const runtime_table& t = table;
+        if (quadrature) {
+            switch (t.bspline_order) {
+                case 2: return quadrature_chunk<2, V>(frame, count, r);
+                case 3: return quadrature_chunk<3, V>(frame, count, r);
+                case 4: return quadrature_chunk<4, V>(frame, count, r);
+                case 5: return quadrature_chunk<5, V>(frame, count, r);
+                default: return quadrature_chunk<6, V>(frame, count, r);
+            }
+        }
         sum_blocks<V, moment_count(D), 0>(
             frame.data, count,
             [&t](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
@@ -148,6 +186,20 @@ struct runtime_kernels {
                 if constexpr (D >= 1) t.add_degree<1>(block, sums);
                 if constexpr (D >= 2) t.add_degree<2>(block, sums);
                 if constexpr (D >= 3) t.add_degree<3>(block, sums);
+            },
+            r);
+    }
+
+    /// M_{0,0} from the table, degrees 1 .. D by Gauss-Legendre quadrature of order m pieces.
+    template <int m, class V>
+    SUBMOMENTS_KERNEL_INLINE void quadrature_chunk(const chunk_frame<support>& frame, int count, chunk_result& r) const {
+        const runtime_table& t = table;
+        const auto& rule = gauss_rule<m, gauss_nodes(m, D)>::get();
+        sum_blocks<V, moment_count(D), 0>(
+            frame.data, count,
+            [&t, &rule](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
+                t.add_degree<0>(block, sums);
+                gauss_block<m, D, chunk_frame<support>::y_start>(block, rule, sums.moment);
             },
             r);
     }
