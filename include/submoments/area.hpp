@@ -15,7 +15,7 @@ namespace submoments {
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto area(const Points& points) {
     const auto m = moments<Scheme, 0>(points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return m ? result<T>((*m)(0, 0)) : result<T>(m.status());
 }
 

@@ -75,7 +75,7 @@ result<central_moment_set<T, D>> central_from(const local_moments<C, D>& local) 
 template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto central_moments(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, D>(points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::central_from<T, D>(local);
 }
 

@@ -28,7 +28,7 @@ result<std::array<T, 2>> centroid_from(const local_moments<C, D>& local) {
 /// moment overflows; zero_area when there is no area to divide by (see status::zero_area).
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto centroid(const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::centroid_from<T>(detail::evaluate_local<Scheme, 1>(points));
 }
 

@@ -100,7 +100,7 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto mass_properties(const Points& points, const detail::coordinate_t<Points>& density = 1) {
     const auto local = detail::evaluate_local<Scheme, 2>(points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::mass_data_from<T>(local, C(density));
 }

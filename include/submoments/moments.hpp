@@ -86,6 +86,10 @@ result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local) {
 ///   rational.hpp) mpq_class; the moments have type T. long double is accepted (reference point
 ///   and shift in long double), but the contraction is in double, so its results are only as
 ///   accurate as double's (relative error about 1e-16, not 1e-19); use mpq_class for more.
+///   Several curves at once: a contiguous range of such point ranges (e.g.
+///   std::vector<std::vector<b2Vec2>>). Their moments are summed with their winding, so an outer
+///   curve counter-clockwise and its holes clockwise give the region with holes (empty curves
+///   add nothing; the first curve with a bad coordinate decides the status).
 /// @return a result<moment_set<T, D>>: when it is ok, `(*m)(p, q)` is M_{p,q} (or
 ///   `m->get<P, Q>()`, bounds checked at compile time). Its status is no_points when the range
 ///   is empty, non_finite_input when a coordinate is NaN or infinite or a moment overflows T;
@@ -99,7 +103,7 @@ result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local) {
 template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto moments(const Points& points) {
     const auto local = detail::evaluate_local<Scheme, D>(points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::make_moment_set<T, D>(local);
 }
 

@@ -15,10 +15,9 @@ namespace submoments {
 
 namespace detail {
 
-/// One subdivision step with the mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m.
+/// One subdivision step of one curve (see subdivide_with).
 template <class Points>
-auto subdivide_with(const std::int64_t* mask_numerators, std::int64_t mask_denominator, int m, const Points& points) {
-    check_point_range<Points>();
+auto subdivide_curve(const std::int64_t* mask_numerators, std::int64_t mask_denominator, int m, const Points& points) {
     using access = point_access<Points>;
     using T = typename access::value_type;
     check_coordinate<T>();
@@ -47,12 +46,30 @@ auto subdivide_with(const std::int64_t* mask_numerators, std::int64_t mask_denom
     return q;
 }
 
+/// One subdivision step with the mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m;
+/// of each curve, for a range of curves.
+template <class Points>
+auto subdivide_with(const std::int64_t* mask_numerators, std::int64_t mask_denominator, int m, const Points& points) {
+    check_point_range<Points>();
+    if constexpr (is_curve_range<Points>) {
+        using curve = typename range_element<Points>::type;
+        std::vector<std::vector<std::array<coordinate_t<Points>, 2>>> finer;
+        const curve* curves = std::data(points);
+        for (std::size_t i = 0; i < std::size(points); ++i)
+            finer.push_back(subdivide_with(mask_numerators, mask_denominator, m, curves[i]));
+        return finer;
+    } else {
+        return subdivide_curve(mask_numerators, mask_denominator, m, points);
+    }
+}
+
 }  // namespace detail
 
 /// One subdivision step of `Scheme` on the closed control polygon `points` (as for moments()):
 /// 2n points whose limit curve is the same as that of `points`, so every moment is unchanged
 /// (exactly, for mpq_class). An empty input gives an empty result; non-finite coordinates
-/// propagate, there is no status here. Allocates the returned vector.
+/// propagate, there is no status here. Allocates the returned vector. For a range of curves,
+/// one step of each: a std::vector of them.
 ///
 /// Convention, with the mask a_0 .. a_m, h = ceil(m / 2) and indices taken mod n:
 ///   Q[i] = sum over j = 0 .. m with h + i - j even of a_j * P[(h + i - j) / 2].

@@ -10,7 +10,8 @@ set(_library_tests
   centroid.cpp
   central_moments.cpp
   mass_properties.cpp
-  subdivide.cpp)
+  subdivide.cpp
+  holes.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp)
 endif()

@@ -14,6 +14,7 @@
 #include "contract.hpp"
 #include "moment_index.hpp"
 #include "points.hpp"
+#include "shift.hpp"
 
 namespace submoments::detail {
 
@@ -183,25 +184,55 @@ constexpr void check_degree() {
                   "(Scheme::max_degree)");
 }
 
-/// The local moments of a point range, after the compile-time checks.
-template <class Scheme, int D, class Points>
-auto evaluate_local(const Points& points) {
-    check_point_range<Points>();
-    using access = point_access<Points>;
-    using T = typename access::value_type;
-    check_coordinate<T>();
-    check_degree<Scheme, D>();
-    return evaluator<T>::template local<D>(tag_source<Scheme>{}, access(points));
+/// Adds the local moments `one` to `total`, moved from one's reference point to total's (the
+/// binomial shift by the difference of the two, small for curves near each other).
+template <class C, int D>
+void add_local(local_moments<C, D>& total, const local_moments<C, D>& one) {
+    C moved[moment_count(D)];
+    shift_moments<D>(one.m, C(one.ref_x - total.ref_x), C(one.ref_y - total.ref_y), moved);
+    for (int mu = 0; mu < moment_count(D); ++mu) total.m[mu] += moved[mu];
+    total.area_tolerance += one.area_tolerance;
 }
 
-/// The same for any source of coefficients (the caller has checked the degree).
+/// The local moments of a point range, or the sum of those of a range of curves (about the
+/// first nonempty curve's reference point), from any source of coefficients. Empty curves add
+/// nothing; no nonempty curve at all is no_points, and the first curve that cannot be
+/// evaluated decides the status.
 template <int D, class Source, class Points>
 auto evaluate_local_with(const Source& source, const Points& points) {
     check_point_range<Points>();
-    using access = point_access<Points>;
-    using T = typename access::value_type;
-    check_coordinate<T>();
-    return evaluator<T>::template local<D>(source, access(points));
+    if constexpr (is_curve_range<Points>) {
+        using curve = typename range_element<Points>::type;
+        using T = coordinate_t<Points>;
+        check_coordinate<T>();
+        local_moments<typename evaluator<T>::compute, D> total;
+        total.state = status::no_points;
+        const curve* curves = std::data(points);
+        for (std::size_t i = 0; i < std::size(points); ++i) {
+            const point_access<curve> access(curves[i]);
+            if (access.size() == 0) continue;
+            const auto one = evaluator<T>::template local<D>(source, access);
+            if (one.state != status::ok) return one;
+            if (total.state == status::no_points) {
+                total = one;
+            } else {
+                add_local(total, one);
+            }
+        }
+        return total;
+    } else {
+        using access = point_access<Points>;
+        using T = typename access::value_type;
+        check_coordinate<T>();
+        return evaluator<T>::template local<D>(source, access(points));
+    }
+}
+
+/// The local moments of a generated tag, after the compile-time checks.
+template <class Scheme, int D, class Points>
+auto evaluate_local(const Points& points) {
+    check_degree<Scheme, D>();
+    return evaluate_local_with<D>(tag_source<Scheme>{}, points);
 }
 
 }  // namespace submoments::detail

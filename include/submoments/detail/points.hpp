@@ -134,6 +134,16 @@ struct unsupported_coordinate {
     unsupported_coordinate(I) {}
 };
 
+/// Several closed curves at once: a contiguous range whose elements are point ranges
+/// (std::vector<std::vector<b2Vec2>>, an array of spans, ...). Their moments are summed with
+/// their winding, so an outer curve counter-clockwise and its holes clockwise give the region
+/// with holes.
+template <class R, class = void>
+inline constexpr bool is_curve_range = false;
+template <class R>
+inline constexpr bool is_curve_range<R, std::enable_if_t<!std::is_void_v<typename range_element<R>::type>>> =
+    is_point_range<typename range_element<R>::type>;
+
 template <class R, class = void>
 struct coordinate_of_range {
     using type = unsupported_coordinate;
@@ -142,8 +152,12 @@ template <class R>
 struct coordinate_of_range<R, std::enable_if_t<point_access<R>::supported>> {
     using type = typename point_access<R>::value_type;
 };
+template <class R>
+struct coordinate_of_range<R, std::enable_if_t<is_curve_range<R>>> {
+    using type = typename point_access<typename range_element<R>::type>::value_type;
+};
 
-/// The coordinate type T of a point range R.
+/// The coordinate type T of a point range R, or of the curves of a curve range.
 template <class R>
 using coordinate_t = typename coordinate_of_range<R>::type;
 
@@ -158,10 +172,10 @@ using enable_if_range = std::enable_if_t<is_range_argument<R>>;
 
 template <class R>
 constexpr void check_point_range() {
-    static_assert(is_point_range<R>,
+    static_assert(is_point_range<R> || is_curve_range<R>,
                   "submoments: points must be a contiguous range of std::array<T, 2> or of a struct "
                   "with members x and y, an interleaved (const T* xy, std::size_t n), or (with "
-                  "<submoments/eigen.hpp>) a 2xN Eigen matrix");
+                  "<submoments/eigen.hpp>) a 2xN Eigen matrix; or a contiguous range of such curves");
 }
 
 }  // namespace submoments::detail
