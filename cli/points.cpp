@@ -60,9 +60,24 @@ std::string quoted(std::string_view text, std::size_t limit) {
     return r;
 }
 
+std::string number_problem(number_error e, std::string_view text) {
+    switch (e) {
+    case number_error::none: return "";
+    case number_error::malformed: return quoted(text) + " is not a number";
+    case number_error::zero_denominator: return quoted(text) + " divides by zero";
+    case number_error::non_finite: return "non-finite value " + quoted(text);
+    case number_error::huge_exponent:
+        return quoted(text) + " has an exponent beyond +-" + std::to_string(max_exponent);
+    }
+    return "";
+}
+
 bool parse_points(std::string_view text, point_list& out, std::string& error) {
     out.points.clear();
     out.lines.clear();
+    // Some editors start UTF-8 files with a byte-order mark; it is no part of the first line.
+    constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+    if (text.substr(0, byte_order_mark.size()) == byte_order_mark) text.remove_prefix(byte_order_mark.size());
     std::vector<std::string_view> fields;
     long line_number = 0;
     std::size_t pos = 0;
@@ -93,17 +108,12 @@ bool parse_points(std::string_view text, point_list& out, std::string& error) {
             case number_error::none: break;
             case number_error::malformed:
                 error = prefix + "expected two numbers, got " + quoted(line) + " (" +
-                        quoted(fields[k]) + " is not a number)";
+                        number_problem(number.error, fields[k]) + ")";
                 return false;
             case number_error::zero_denominator:
-                error = prefix + quoted(fields[k]) + " divides by zero";
-                return false;
             case number_error::non_finite:
-                error = prefix + "non-finite value " + quoted(fields[k]);
-                return false;
             case number_error::huge_exponent:
-                error = prefix + quoted(fields[k]) + " has an exponent beyond +-" +
-                        std::to_string(max_exponent);
+                error = prefix + number_problem(number.error, fields[k]);
                 return false;
             }
             point[k] = std::move(number.value);

@@ -2,6 +2,8 @@
 // Reading control points: one point per line, two numbers separated by white
 // space or a comma; blank lines and lines starting with '#' are skipped.
 
+#include "number.hpp"
+
 #include <gmpxx.h>
 
 #include <array>
@@ -16,7 +18,7 @@ struct point_list {
     std::vector<long> lines;                       ///< 1-based line number of each point
 };
 
-/// Parses the whole text. On failure returns false and sets `error` to a one-line message
+/// Parses the whole text; a UTF-8 byte-order mark at its very start is skipped. On failure returns false and sets `error` to a one-line message
 /// starting with "line N: " (or "no points ..." when there is none), without the source name.
 bool parse_points(std::string_view text, point_list& out, std::string& error);
 
@@ -27,6 +29,10 @@ bool read_text(const std::string& path, std::string& text, std::string& error);
 /// `text` quoted for a message: control characters shown as '?', texts longer than
 /// `limit` cut with "...". File names pass no limit: a cut name would not say which file.
 std::string quoted(std::string_view text, std::size_t limit = 60);
+
+/// What is wrong with the number `text` read as `e`, for a message: `"x" is not a number`,
+/// `"1/0" divides by zero`, ... ("" for number_error::none).
+std::string number_problem(number_error e, std::string_view text);
 
 /// A file name quoted for a message, never cut.
 inline std::string quoted_path(std::string_view path) { return quoted(path, path.size()); }

@@ -50,3 +50,16 @@ TEST_CASE("parse_points: messages name the line and what is wrong") {
     const std::string long_line = "0 " + std::string(100, 'x');
     CHECK(error_for(long_line).find("...\"") != std::string::npos);
 }
+
+TEST_CASE("parse_points: a UTF-8 byte-order mark is skipped at the start only") {
+    point_list p;
+    std::string error;
+    REQUIRE(parse_points("\xEF\xBB\xBF" "0 0\n1 0\n0 1\n", p, error));
+    CHECK(p.points.size() == 3);
+    CHECK(p.lines == std::vector<long>{1, 2, 3});
+    REQUIRE(parse_points("\xEF\xBB\xBF# comment\n0 0\n", p, error));
+    CHECK(p.lines == std::vector<long>{2});
+    CHECK(error_for("\xEF\xBB\xBF").find("no points: the input is empty") == 0);
+    CHECK(error_for("0 0\n\xEF\xBB\xBF" "1 0\n").find("line 2: expected two numbers") == 0);
+    CHECK(error_for("\xEF\xBB\xBF\xEF\xBB\xBF" "0 0\n").find("line 1: expected two numbers") == 0);
+}
