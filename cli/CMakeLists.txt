@@ -5,7 +5,7 @@ if(NOT TARGET submoments::rational)
 endif()
 
 # Everything but main, so that the tests can link the parser and the writers.
-add_library(submoments_cli_core STATIC number.cpp points.cpp output.cpp svg.cpp)
+add_library(submoments_cli_core STATIC number.cpp points.cpp option_values.cpp output.cpp svg.cpp)
 target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(submoments_cli_core PUBLIC submoments::rational)
 target_compile_features(submoments_cli_core PUBLIC cxx_std_17)

@@ -1,9 +1,11 @@
 #pragma once
-// What the command reports for one scheme: the library's raw and central moments at the
-// degree asked for, kept both as exact text (in --exact mode) and as doubles.
+// What the command reports for one scheme, built in or solved at run time: the library's raw
+// and central moments at the degree asked for, kept both as exact text (in --exact mode) and
+// as doubles.
 
 #include "number.hpp"
 
+#include <submoments/custom.hpp>
 #include <submoments/rational.hpp>
 
 #include <array>
@@ -11,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace submoments_cli {
@@ -28,8 +31,9 @@ struct named_quantity {
 };
 
 struct scheme_report {
-    std::string_view scheme;   ///< command-line name
-    std::string_view tension;  ///< "" when the scheme has none
+    std::string scheme;                 ///< command-line name, or the --name of a mask
+    std::string tension;                ///< "" when the scheme has none
+    std::vector<std::string> mask;      ///< the weights of a --mask scheme, exact; else empty
     int support = 0;
     std::size_t n = 0;
     bool exact = false;
@@ -43,6 +47,16 @@ struct scheme_report {
                                           ///< only when has_centroid
 };
 
+/// A scheme solved when the command runs (--tension, --mask), with the labels it gets.
+struct run_time_scheme {
+    submoments::custom_scheme scheme;  ///< solved at least to degree 1, for the centroid
+    std::string tension;               ///< of a family, exact ("1/10"); "" for a mask
+    std::vector<std::string> mask;     ///< of a --mask scheme, exact; empty for a family
+};
+
+/// The largest degree run-time schemes are solved to.
+inline constexpr int run_time_max_degree = submoments::detail::runtime_max_degree;
+
 inline quantity make_quantity(double v) { return {v, {}}; }
 inline quantity make_quantity(const mpq_class& v) { return {to_double(v), v.get_str()}; }
 
@@ -52,21 +66,16 @@ inline std::string moment_name(const char* prefix, int p, int q) {
     return prefix + std::to_string(p) + std::to_string(q);
 }
 
-template <class Scheme, int D, class T>
-scheme_report analyse_at(const std::vector<std::array<T, 2>>& points) {
-    scheme_report r;
-    r.scheme = Scheme::name;
-    r.tension = Scheme::tension;
-    r.support = Scheme::support;
-    r.n = points.size();
-    r.exact = !std::is_floating_point_v<T>;
-    r.degree = D;
+// The centroid is reported at every degree, so the central moments go at least to 1.
+constexpr int central_degree(int degree) { return degree > 1 ? degree : 1; }
 
-    // The centroid is reported at every degree, so the central moments go at least to 1.
-    constexpr int central_degree = D > 1 ? D : 1;
-    const auto raw = submoments::moments<Scheme, D>(points);
-    const auto central = submoments::central_moments<Scheme, central_degree>(points);
-    // The points are non-empty and finite, so what remains to go wrong is overflow.
+// `r` with its labels, filled with the moments through degree D; `raw` and `central` are the
+// library's results for the same points.
+template <int D, class Raw, class Central>
+scheme_report filled(scheme_report r, const Raw& raw, const Central& central) {
+    r.degree = D;
+    // The points are non-empty and finite, and the tables reach D, so what remains to go
+    // wrong is overflow.
     if (!raw || !(central || central.status() == submoments::status::zero_area)) {
         r.overflow = true;
         return r;
@@ -86,6 +95,33 @@ scheme_report analyse_at(const std::vector<std::array<T, 2>>& points) {
     return r;
 }
 
+template <class T>
+scheme_report labels(std::string scheme, std::string tension, int support, std::size_t n) {
+    scheme_report r;
+    r.scheme = std::move(scheme);
+    r.tension = std::move(tension);
+    r.support = support;
+    r.n = n;
+    r.exact = !std::is_floating_point_v<T>;
+    return r;
+}
+
+template <class Scheme, int D, class T>
+scheme_report analyse_at(const std::vector<std::array<T, 2>>& points) {
+    return filled<D>(labels<T>(std::string(Scheme::name), std::string(Scheme::tension), Scheme::support,
+                               points.size()),
+                     submoments::moments<Scheme, D>(points),
+                     submoments::central_moments<Scheme, central_degree(D)>(points));
+}
+
+template <int D, class T>
+scheme_report analyse_run_time_at(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points) {
+    scheme_report r = labels<T>(s.scheme.name(), s.tension, s.scheme.support(), points.size());
+    r.mask = s.mask;
+    return filled<D>(std::move(r), submoments::moments<D>(s.scheme, points),
+                     submoments::central_moments<central_degree(D)>(s.scheme, points));
+}
+
 }  // namespace detail
 
 /// Moments with p + q <= degree (0 <= degree <= Scheme::max_degree) of the region bounded by
@@ -98,6 +134,15 @@ scheme_report analyse(const std::vector<std::array<T, 2>>& points, int degree) {
         if (degree > D) return analyse<Scheme, T, D + 1>(points, degree);
     }
     return detail::analyse_at<Scheme, D>(points);
+}
+
+/// The same for a scheme solved at run time, to at least max(degree, 1) (degree <= 3).
+template <class T, int D = 0>
+scheme_report analyse(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points, int degree) {
+    if constexpr (D < run_time_max_degree) {
+        if (degree > D) return analyse<T, D + 1>(s, points, degree);
+    }
+    return detail::analyse_run_time_at<D>(s, points);
 }
 
 }  // namespace submoments_cli

@@ -1,8 +1,10 @@
-// The submoments command: moments of the region bounded by a subdivision curve,
-// read from a point file, printed as a table or JSON, optionally drawn as SVG.
+// The submoments command: moments of the region bounded by a subdivision curve (a built-in
+// scheme, a family at another tension, or a mask of your own), read from a point file, printed
+// as a table or JSON, optionally drawn as SVG.
 
 #include "analysis.hpp"
 #include "number.hpp"
+#include "option_values.hpp"
 #include "output.hpp"
 #include "points.hpp"
 #include "svg.hpp"
@@ -10,6 +12,7 @@
 #include <submoments/rational.hpp>
 #include <submoments/version.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -26,29 +29,15 @@ using namespace submoments_cli;
 
 constexpr int exit_ok = 0, exit_output_failed = 1, exit_bad_input = 2;
 
-constexpr const char* usage =
-    "usage: submoments [--scheme NAME|all] [--degree D] [--exact] [--json] [--svg FILE] [FILE]\n"
-    "\n"
-    "Area, centroid and moments of the region enclosed by the closed subdivision curve\n"
-    "whose control points are read from FILE (or standard input, also as \"-\").\n"
-    "One point per line: two numbers separated by white space or a comma. A number is\n"
-    "an integer, a decimal (-0.25, 1e-3) or a fraction (1/3). Blank lines and lines\n"
-    "starting with # are skipped. Counter-clockwise curves have positive area.\n"
-    "\n"
-    "  --scheme NAME  linear, chaikin, cubic-bspline, dual-three-point, four-point,\n"
-    "                 dual-c2-four-point, six-point, or all (the default)\n"
-    "  --degree D     print the moments m_pq with p + q <= D (default 2)\n"
-    "  --exact        rational arithmetic; decimals are read exactly (0.1 is 1/10);\n"
-    "                 the table shortens very long fractions, --json has them in full\n"
-    "  --json         one JSON object per scheme and line instead of a table\n"
-    "  --svg FILE     also draw the curves, centroids and principal axes into FILE\n"
-    "  --help, --version\n"
-    "\n"
-    "Exit status: 0 on success; 2 for bad options or input, with a one-line message on\n"
-    "standard error and nothing on standard output; 1 when the output cannot be written.\n";
-
 struct options {
     std::string scheme = "all";
+    bool scheme_given = false;
+    std::string tension, mask;  // as written, for messages
+    mpq_class tension_value;
+    std::vector<mpq_class> mask_value;
+    bool tension_given = false, mask_given = false;
+    std::string name = "custom";
+    bool name_given = false;
     int degree = 2;
     bool exact = false, json = false, help = false, version = false;
     std::string svg;
@@ -56,12 +45,87 @@ struct options {
     bool file_given = false;
 };
 
-std::string scheme_names() {
+// The scheme is solved when the command runs: a family at another tension, or a mask.
+bool run_time(const options& o) { return o.tension_given || o.mask_given; }
+
+std::string builtin_names() {
     std::string names;
     submoments::for_each_scheme([&](auto tag) {
-        names += std::string(decltype(tag)::name) + ", ";
+        names += (names.empty() ? "" : ", ") + std::string(decltype(tag)::name);
     });
-    return names + "all";
+    return names;
+}
+
+std::string scheme_names() { return builtin_names() + ", all"; }
+
+std::string family_names() {
+    std::string names;
+    for (const auto& f : submoments::scheme_families())
+        names += (names.empty() ? "" : ", ") + std::string(f.name);
+    return names;
+}
+
+// `text` broken at spaces into lines of at most `width` characters, all but the first
+// indented by `indent` spaces (the first is already as far in).
+std::string wrapped(const std::string& text, std::size_t indent, std::size_t width = 86) {
+    std::string out, line;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+            out += line + "\n" + std::string(indent, ' ');
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+        start = end + 1;
+    }
+    return out + line + "\n";
+}
+
+// One option of the usage text: its name in a column of its own, then what it does.
+std::string option_help(const std::string& option, const std::string& text) {
+    constexpr std::size_t column = 17;
+    std::string head = "  " + option;
+    head += std::string(head.size() < column ? column - head.size() : 1, ' ');
+    return head + wrapped(text, column);
+}
+
+// The scheme names come from the registry of built-in schemes and the list of families.
+std::string usage() {
+    std::string families;
+    for (const auto& f : submoments::scheme_families())
+        families += (families.empty() ? "" : ", ") + std::string(f.name) + " " + std::string(f.tension);
+    return "usage: submoments [--scheme NAME|all] [--tension W] [--mask LIST [--name NAME]]\n"
+           "                  [--degree D] [--exact] [--json] [--svg FILE] [FILE]\n"
+           "\n"
+           "Area, centroid and moments of the region enclosed by the closed subdivision curve\n"
+           "whose control points are read from FILE (or standard input, also as \"-\").\n"
+           "One point per line: two numbers separated by white space or a comma. A number is\n"
+           "an integer, a decimal (-0.25, 1e-3) or a fraction (1/3). Blank lines and lines\n"
+           "starting with # are skipped. Counter-clockwise curves have positive area.\n"
+           "\n" +
+           option_help("--scheme NAME", builtin_names() + ", or all (the default)") +
+           option_help("--tension W", "with --scheme FAMILY: that family at tension W instead of its usual one, "
+                                      "solved when the command runs; the families and usual tensions are " +
+                                          families) +
+           option_help("--mask LIST", "a scheme of your own instead of --scheme: the weights a0,..,am of its "
+                                      "symmetric binary mask, numbers separated by commas (such as 1/4,3/4,3/4,1/4), "
+                                      "solved when the command runs") +
+           option_help("--name NAME", "what the --mask scheme is called in the output (default \"custom\")") +
+           option_help("--degree D", "print the moments m_pq with p + q <= D (default 2); up to " +
+                                         std::to_string(run_time_max_degree) +
+                                         " with --tension or --mask, where longer masks and higher degrees "
+                                         "take longer to solve: from milliseconds to minutes") +
+           option_help("--exact", "rational arithmetic; decimals are read exactly (0.1 is 1/10); the table "
+                                  "shortens very long fractions, --json has them in full") +
+           option_help("--json", "one JSON object per scheme and line instead of a table") +
+           option_help("--svg FILE", "also draw the curves, centroids and principal axes into FILE") +
+           "  --help, --version\n"
+           "\n"
+           "Exit status: 0 on success; 2 for bad options or input, with a one-line message on\n"
+           "standard error and nothing on standard output; 1 when the output cannot be written.\n";
 }
 
 bool known_scheme(const std::string& name) {
@@ -70,7 +134,10 @@ bool known_scheme(const std::string& name) {
     return known;
 }
 
-bool selected(const options& o, std::string_view name) { return o.scheme == "all" || o.scheme == name; }
+// A built-in scheme is chosen; none is when the scheme is solved at run time.
+bool selected(const options& o, std::string_view name) {
+    return !run_time(o) && (o.scheme == "all" || o.scheme == name);
+}
 
 bool parse_degree(const std::string& text, int& degree) {
     if (text.empty() || text.size() > 3) return false;
@@ -80,6 +147,34 @@ bool parse_degree(const std::string& text, int& degree) {
         degree = degree * 10 + (c - '0');
     }
     return true;
+}
+
+// Options that contradict each other, and a degree beyond what a chosen scheme's tables hold.
+bool combination_fits(const options& o, std::string& error) {
+    if (o.mask_given && o.scheme_given)
+        error = "--mask is a scheme of its own: give --scheme or --mask, not both";
+    else if (o.tension_given && o.mask_given)
+        error = "--tension goes with --scheme FAMILY, not with --mask";
+    else if (o.tension_given && !o.scheme_given)
+        error = "--tension needs --scheme FAMILY; the families are " + family_names();
+    else if (o.tension_given && !submoments::find_family(o.scheme))
+        error = "--tension with --scheme " + o.scheme + ": only the families " + family_names() +
+                " have a tension";
+    else if (o.name_given && !o.mask_given)
+        error = "--name names a --mask scheme, and there is no --mask";
+    else if (run_time(o) && o.degree > run_time_max_degree)
+        error = "--degree " + std::to_string(o.degree) + " is beyond what schemes solved at run time (" +
+                (o.tension_given ? "--tension" : "--mask") + ") reach: they go up to degree " +
+                std::to_string(run_time_max_degree);
+    submoments::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        if (error.empty() && selected(o, scheme::name) && o.degree > scheme::max_degree)
+            error = "--degree " + std::to_string(o.degree) + " is beyond the tables of " +
+                    std::string(scheme::name) + ", which go up to degree " +
+                    std::to_string(scheme::max_degree) +
+                    (o.scheme == "all" ? "; choose a --scheme that has them" : "");
+    });
+    return error.empty();
 }
 
 bool parse_options(int argc, char** argv, options& o, std::string& error) {
@@ -115,6 +210,24 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
                     return false;
                 }
                 o.scheme = value;
+                o.scheme_given = true;
+            } else if (arg == "--tension") {
+                if (!take_value() || !parse_option_number("--tension", value, o.tension_value, error))
+                    return false;
+                o.tension = value;
+                o.tension_given = true;
+            } else if (arg == "--mask") {
+                if (!take_value() || !parse_option_numbers("--mask", value, o.mask_value, error)) return false;
+                o.mask = value;
+                o.mask_given = true;
+            } else if (arg == "--name") {
+                if (!take_value()) return false;
+                if (value.empty()) {
+                    error = "--name needs a name";
+                    return false;
+                }
+                o.name = value;
+                o.name_given = true;
             } else if (arg == "--degree") {
                 if (!take_value()) return false;
                 if (!parse_degree(value, o.degree)) {
@@ -151,16 +264,7 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
             o.file_given = true;
         }
     }
-    // A degree beyond what a chosen scheme's tables hold.
-    submoments::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        if (error.empty() && selected(o, scheme::name) && o.degree > scheme::max_degree)
-            error = "--degree " + std::to_string(o.degree) + " is beyond the tables of " +
-                    std::string(scheme::name) + ", which go up to degree " +
-                    std::to_string(scheme::max_degree) +
-                    (o.scheme == "all" ? "; choose a --scheme that has them" : "");
-    });
-    return error.empty();
+    return combination_fits(o, error);
 }
 
 void complain(const std::string& message) {
@@ -172,24 +276,42 @@ std::string base_name(const std::string& path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The --tension or --mask scheme, solved as far as the output needs; false with a one-line
+// message when the tension or the mask gives no scheme.
+bool solve(const options& o, run_time_scheme& s, std::string& error) {
+    const int degree = std::max({o.degree, 1, o.svg.empty() ? 0 : 2});  // the centroid; the axes
+    if (o.tension_given) {
+        s.tension = o.tension_value.get_str();
+        s.scheme = submoments::solve_scheme(submoments::family_mask(o.scheme, o.tension_value), degree, o.scheme);
+        if (!s.scheme) error = "--tension " + o.tension + " for " + o.scheme + ": " + s.scheme.error();
+    } else {
+        for (const auto& a : o.mask_value) s.mask.push_back(a.get_str());
+        s.scheme = submoments::solve_scheme(o.mask_value, degree, o.name);
+        if (!s.scheme) error = "--mask " + o.mask + ": " + s.scheme.error();
+    }
+    return error.empty();
+}
+
 // Everything is computed before anything is printed, so that an error leaves stdout empty.
+// `custom` is the scheme solved at run time, or null for the chosen built-in schemes.
 template <class T>
-int run(const options& o, const std::vector<std::array<T, 2>>& points,
+int run(const options& o, const run_time_scheme* custom, const std::vector<std::array<T, 2>>& points,
         const std::vector<std::array<double, 2>>& drawn_points) {
     std::vector<scheme_report> reports;
+    if (custom) reports.push_back(analyse(*custom, points, o.degree));
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(points, o.degree));
     });
     for (const auto& r : reports)
         if (r.overflow) {
-            complain("the moments of " + std::string(r.scheme) +
-                     " overflow double precision; try --exact");
+            complain("the moments of " + r.scheme + " overflow double precision; try --exact");
             return exit_bad_input;
         }
 
     if (!o.svg.empty()) {
         std::vector<panel> panels;
+        if (custom) panels.push_back(make_panel(custom->scheme, reports[0], drawn_points));
         submoments::for_each_scheme([&](auto tag) {
             using scheme = decltype(tag);
             if (selected(o, scheme::name))
@@ -228,13 +350,19 @@ int main(int argc, char** argv) {
         return exit_bad_input;
     }
     if (o.help) {
-        std::fputs(usage, stdout);
+        std::fputs(usage().c_str(), stdout);
         return exit_ok;
     }
     if (o.version) {
         std::printf("submoments %d.%d.%d\n", SUBMOMENTS_VERSION_MAJOR, SUBMOMENTS_VERSION_MINOR,
                     SUBMOMENTS_VERSION_PATCH);
         return exit_ok;
+    }
+
+    run_time_scheme custom;
+    if (run_time(o) && !solve(o, custom, error)) {
+        complain(error);
+        return exit_bad_input;
     }
 
     if (o.file == "-" && isatty(STDIN_FILENO))
@@ -260,5 +388,6 @@ int main(int argc, char** argv) {
             return exit_bad_input;
         }
     }
-    return o.exact ? run(o, input.points, doubles) : run(o, doubles, doubles);
+    const run_time_scheme* chosen = run_time(o) ? &custom : nullptr;
+    return o.exact ? run(o, chosen, input.points, doubles) : run(o, chosen, doubles, doubles);
 }

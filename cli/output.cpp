@@ -10,6 +10,30 @@ std::string json_value(const quantity& v, bool exact) {
     return exact ? "\"" + v.exact + "\"" : seventeen_digits(v.value);
 }
 
+// A --name can hold any text: quotes, backslashes and control characters are escaped.
+std::string json_string(const std::string& text) {
+    std::string r = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            r += '\\';
+            r += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+            r += buffer;
+        } else {
+            r += c;
+        }
+    }
+    return r + '"';
+}
+
+std::string joined(const std::vector<std::string>& items, const char* separator) {
+    std::string r;
+    for (const auto& item : items) r += (r.empty() ? "" : separator) + item;
+    return r;
+}
+
 // Exact values beyond this length are shortened in the table (JSON keeps them whole):
 // a six-point moment can have thousands of digits.
 constexpr std::size_t longest_exact = 100;
@@ -55,7 +79,8 @@ std::string text_output(const std::vector<scheme_report>& reports) {
     for (const scheme_report& r : reports) {
         if (!out.empty()) out += '\n';
         out += r.scheme;
-        if (!r.tension.empty()) out += " (tension " + std::string(r.tension) + ")";
+        if (!r.tension.empty()) out += " (tension " + r.tension + ")";
+        if (!r.mask.empty()) out += " (mask " + joined(r.mask, ", ") + ")";
         out += ": " + std::to_string(r.n) + (r.n == 1 ? " control point" : " control points") +
                (r.exact ? ", exact rational arithmetic\n" : ", double precision\n");
 
@@ -102,8 +127,12 @@ std::string text_output(const std::vector<scheme_report>& reports) {
 std::string json_output(const std::vector<scheme_report>& reports) {
     std::string out;
     for (const scheme_report& r : reports) {
-        out += "{\"scheme\": \"" + std::string(r.scheme) + "\", \"n\": " + std::to_string(r.n) +
-               ", \"exact\": " + (r.exact ? "true" : "false") +
+        std::vector<std::string> weights;
+        for (const auto& a : r.mask) weights.push_back("\"" + a + "\"");
+        out += "{\"scheme\": " + json_string(r.scheme);
+        if (!r.tension.empty()) out += ", \"tension\": \"" + r.tension + "\"";
+        if (!r.mask.empty()) out += ", \"mask\": [" + joined(weights, ", ") + "]";
+        out += ", \"n\": " + std::to_string(r.n) + ", \"exact\": " + (r.exact ? "true" : "false") +
                ", \"degree\": " + std::to_string(r.degree) +
                ", \"area\": " + json_value(r.area, r.exact);
         if (r.has_centroid)

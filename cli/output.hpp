@@ -19,7 +19,8 @@ std::string seventeen_digits(double v);
 /// characters are shortened to their leading digits (the JSON output has them in full).
 std::string text_output(const std::vector<scheme_report>& reports);
 
-/// One JSON object per scheme and line; exact values as strings, doubles as numbers.
+/// One JSON object per scheme and line; exact values as strings, doubles as numbers. After
+/// "scheme" come, when there are any, "tension" (exact, a string) and "mask" (exact strings).
 std::string json_output(const std::vector<scheme_report>& reports);
 
 }  // namespace submoments_cli

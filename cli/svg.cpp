@@ -115,6 +115,11 @@ void draw_panel(std::string& out, const panel& pn, double left, double top, doub
     const double cell_height = plot_height + caption_height;
 
     out += "<g class=\"panel\" data-scheme=\"" + escaped(r.scheme) + "\">\n";
+    if (!r.mask.empty()) {  // the caption has room for the name only
+        std::string weights;
+        for (const auto& a : r.mask) weights += (weights.empty() ? "" : ", ") + a;
+        out += "<title>" + escaped(r.scheme + ": mask " + weights) + "</title>\n";
+    }
     out += "<rect x=\"" + num(left + 4) + "\" y=\"" + num(top + 4) + "\" width=\"" +
            num(cell_width - 8) + "\" height=\"" + num(cell_height - 8) +
            "\" rx=\"6\" fill=\"none\" stroke=\"#e2e2e2\"/>\n";

@@ -4,6 +4,7 @@
 
 #include "analysis.hpp"
 
+#include <submoments/custom.hpp>
 #include <submoments/submoments.hpp>
 
 #include <array>
@@ -22,15 +23,15 @@ struct panel {
     std::optional<submoments::mass_data<double>> mass;
 };
 
-/// Points close to the limit curve: the control polygon subdivided until it has a few
-/// hundred points (at least three steps, fewer for very large inputs).
-template <class Scheme>
-std::vector<std::array<double, 2>> limit_curve(std::vector<std::array<double, 2>> points) {
+/// Points close to the limit curve: the control polygon subdivided by `step` until it has a
+/// few hundred points (at least three steps, fewer for very large inputs).
+template <class Step>
+std::vector<std::array<double, 2>> limit_curve(std::vector<std::array<double, 2>> points, Step step) {
     constexpr std::size_t wanted = 400, ceiling = 100000;
-    for (int step = 0; step < 12; ++step) {
-        if (step >= 3 && points.size() >= wanted) break;
+    for (int step_count = 0; step_count < 12; ++step_count) {
+        if (step_count >= 3 && points.size() >= wanted) break;
         if (2 * points.size() > ceiling) break;
-        points = submoments::subdivide<Scheme>(points);
+        points = step(points);
     }
     return points;
 }
@@ -39,8 +40,18 @@ std::vector<std::array<double, 2>> limit_curve(std::vector<std::array<double, 2>
 /// in double also in exact mode: a picture needs no more.
 template <class Scheme>
 panel make_panel(const scheme_report& report, const std::vector<std::array<double, 2>>& control) {
-    panel pn{&report, control, limit_curve<Scheme>(control), std::nullopt};
+    const auto step = [](const auto& points) { return submoments::subdivide<Scheme>(points); };
+    panel pn{&report, control, limit_curve(control, step), std::nullopt};
     if (const auto mass = submoments::mass_properties<Scheme>(control)) pn.mass = *mass;
+    return pn;
+}
+
+/// The same for a scheme solved at run time; it has axes when it was solved to degree 2.
+inline panel make_panel(const submoments::custom_scheme& s, const scheme_report& report,
+                        const std::vector<std::array<double, 2>>& control) {
+    const auto step = [&s](const auto& points) { return submoments::subdivide(s, points); };
+    panel pn{&report, control, limit_curve(control, step), std::nullopt};
+    if (const auto mass = submoments::mass_properties(s, control)) pn.mass = *mass;
     return pn;
 }
 

@@ -2,7 +2,7 @@
 """Runs the submoments command and checks what it prints (Python 3, standard library only).
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
-CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow.
+CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time.
 """
 import json
 import math
@@ -15,6 +15,9 @@ from fractions import Fraction as F
 
 SCHEMES = ["linear", "chaikin", "cubic-bspline", "dual-three-point", "four-point",
            "dual-c2-four-point", "six-point"]
+# The built-in tensions of the families, which the JSON output carries as "tension".
+TENSIONS = {"dual-three-point": "1/32", "four-point": "1/16", "dual-c2-four-point": "1/128",
+            "six-point": "1/96"}
 
 WHALE = "0 0\n2 0\n2 1\n1/3 1/4\n0 1\n"
 SQUARE = "0 0\n1 0\n1 1\n0 1\n"
@@ -155,10 +158,12 @@ def check_json():
                 check(len(lines) == 1, f"{args}: {len(lines)} lines")
                 obj = json.loads(lines[0])
                 raw, central = moment_keys(degree)
-                keys = ["scheme", "n", "exact", "degree", "area", "centroid"] + raw + central
+                tension = ["tension"] if scheme in TENSIONS else []
+                keys = ["scheme"] + tension + ["n", "exact", "degree", "area", "centroid"] + raw + central
                 check(list(obj) == keys, f"{args}: keys {list(obj)} != {keys}")
                 check(obj["scheme"] == scheme and obj["n"] == 5 and obj["degree"] == degree
-                      and obj["exact"] == bool(mode), f"{args}: header {obj}")
+                      and obj["exact"] == bool(mode) and obj.get("tension") == TENSIONS.get(scheme),
+                      f"{args}: header {obj}")
                 values = [obj["area"]] + obj["centroid"] + [obj[k] for k in raw + central]
                 if mode:
                     check(all(isinstance(v, str) and FRACTION.fullmatch(v) for v in values),
@@ -250,6 +255,30 @@ def check_bad_input():
         ([WORK], "", "Is a directory"),
         (["a.txt", "b.txt"], "", 'more than one input file: "a.txt" and "b.txt"'),
         (["--svg", os.path.join(WORK, "no-such-dir", "x.svg")], WHALE, 'cannot write "'),
+        # a byte-order mark is skipped only at the very start
+        ([], "0 0\n\ufeff1 0\n1 1\n", "line 2: expected two numbers, got"),
+        # schemes solved at run time: bad numbers, options that do not fit, masks and
+        # tensions that give no scheme
+        (["--scheme", "four-point", "--tension", "1/0"], WHALE, '--tension: "1/0" divides by zero'),
+        (["--scheme", "four-point", "--tension", "abc"], WHALE, '--tension: "abc" is not a number'),
+        (["--scheme", "four-point", "--tension"], WHALE, "--tension needs a value"),
+        (["--tension", "1/10"], WHALE, "--tension needs --scheme FAMILY; the families are dual-three-point,"),
+        (["--scheme", "all", "--tension", "1/10"], WHALE, "--tension with --scheme all: only the families"),
+        (["--scheme", "linear", "--tension", "1/10"], WHALE, "--tension with --scheme linear: only the families"),
+        (["--mask", "1/4,3/4,3/4,1/4", "--tension", "1/10"], WHALE, "--tension goes with --scheme FAMILY"),
+        (["--scheme", "four-point", "--tension", "1/2"], WHALE,
+         "--tension 1/2 for four-point: degree 0: the nullspace of E - I"),
+        (["--mask", "1,0,0,1"], WHALE, "--mask 1,0,0,1: degree 0: the nullspace of E - I"),
+        (["--mask", "1/4,3/4,3/4,1/8"], WHALE, "--mask 1/4,3/4,3/4,1/8: not a binary scheme the solver "
+                                               "handles: the weights sum to 15/8, not 2"),
+        (["--mask", "1/4,3/4,,1/4"], WHALE, '--mask: expected numbers separated by commas, got "1/4,3/4,,1/4"'),
+        (["--mask", "1/4,x,3/4,1/4"], WHALE, '--mask: "x" is not a number'),
+        (["--mask", "1/4,3/4,3/4,1/4", "--scheme", "chaikin"], WHALE, "give --scheme or --mask, not both"),
+        (["--name", "mine"], WHALE, "--name names a --mask scheme, and there is no --mask"),
+        (["--mask", "1/4,3/4,3/4,1/4", "--degree", "4"], WHALE,
+         "--degree 4 is beyond what schemes solved at run time (--mask) reach: they go up to degree 3"),
+        (["--scheme", "four-point", "--tension", "1/10", "--degree", "4"], WHALE,
+         "--degree 4 is beyond what schemes solved at run time (--tension) reach: they go up to degree 3"),
     ]
     for args, stdin, message in cases:
         if os.path.exists(svg):
@@ -273,8 +302,16 @@ def check_bad_input():
                         (["-"], SQUARE), (["--exact"], "0 0\n1e400 0\n0 1\n")]:
         code, out, err = run(args, stdin)
         check(code == 0 and err == "" and out, f"{args} {stdin!r}: exit {code}, {err!r}")
+    # A UTF-8 byte-order mark at the start is no part of the first line.
+    for stdin in ["\ufeff" + WHALE, "\ufeff# a comment\n" + WHALE]:
+        code, out, err = run(["--exact"], stdin)
+        check(code == 0 and err == "" and out == run(["--exact"], WHALE)[1],
+              f"byte-order mark {stdin!r}: exit {code}, {err!r}")
     code, out, err = run(["--help"])
     check(code == 0 and out.startswith("usage: submoments"), "--help")
+    words = " ".join(out.split())  # the usage text is wrapped
+    for word in SCHEMES + list(TENSIONS.values()) + ["--tension W", "--mask LIST", "--name NAME"]:
+        check(word in words, f"--help does not mention {word}")
 
 
 # ---------------------------------------------------------------------------
@@ -420,10 +457,103 @@ def check_overflow():
             check(obj["centroid"] is None and obj["mu20"] is None and "zero" in obj.get("reason", ""),
                   f"{mode} {points!r}: {obj}")
 
+# ---------------------------------------------------------------------------
+LABELS = ("scheme", "tension", "mask")
+
+
+def values(obj):
+    return {k: v for k, v in obj.items() if k not in LABELS}
+
+
+def check_close(name, got, want):
+    """Double results of two evaluations of the same scheme: equal up to rounding. The run-time
+    kernel adds the same terms in another order, so the last bits may differ."""
+    check(list(got) == list(want), f"{name}: keys {list(got)} != {list(want)}")
+    area = abs(want["area"])
+    for key in want:
+        if key in LABELS or key in ("n", "exact", "degree"):
+            check(got[key] == want[key], f"{name}: {key} {got[key]!r} != {want[key]!r}")
+            continue
+        pairs = zip(got[key], want[key]) if isinstance(want[key], list) else [(got[key], want[key])]
+        k = sum(int(c) for c in key if c.isdigit()) if key.startswith("m") else 1
+        for a, b in pairs:
+            check(abs(a - b) <= 1e-14 * area * 3 ** k, f"{name}: {key} {a!r} vs {b!r}")
+
+
+def check_run_time():
+    """Schemes solved when the command runs: --scheme FAMILY --tension W, and --mask."""
+    inputs = [("whale", WHALE), ("square", SQUARE), ("chaikin example", CHAIKIN_EXAMPLE)]
+    # A family at its built-in tension is the built-in scheme: exactly, labels included, and
+    # the tension can be written as a decimal.
+    for name, points in inputs:
+        for degree in ("0", "1", "2", "3"):
+            args = ["--scheme", "four-point", "--degree", degree]
+            built_in = one(["--exact"] + args, points)
+            for tension in ("1/16", "0.0625"):
+                solved = one(["--exact", "--tension", tension] + args, points)
+                check(solved == built_in, f"{name}, --tension {tension}, degree {degree}: {solved} != {built_in}")
+            check_close(f"{name}, --tension 1/16, double, degree {degree}",
+                        one(["--tension", "1/16"] + args, points), one(args, points))
+        code, solved_text, err = run(["--exact", "--scheme", "four-point", "--tension", "1/16"], points)
+        code, built_in_text, err = run(["--exact", "--scheme", "four-point"], points)
+        check(solved_text == built_in_text, f"{name}: the table of --tension 1/16 differs from four-point's")
+
+    # The four-point scheme at tension 0 is linear interpolation.
+    for name, points in inputs:
+        solved = one(["--exact", "--scheme", "four-point", "--tension", "0", "--degree", "3"], points)
+        linear = one(["--exact", "--scheme", "linear", "--degree", "3"], points)
+        check(solved["scheme"] == "four-point" and solved["tension"] == "0", f"four-point at 0: {solved}")
+        check(values(solved) == values(linear), f"{name}: four-point at 0 {solved} != linear {linear}")
+        check_close(f"{name}, four-point at 0, double",
+                    values(one(["--scheme", "four-point", "--tension", "0"], points)),
+                    values(one(["--scheme", "linear"], points)))
+
+    # The unit square under the dual three-point scheme, as a function of the tension (notes).
+    w = F(-1, 48)
+    want = (50 + 1003 * w + 8568 * w**2 + 42048 * w**3 + 96768 * w**4) / (60 + 90 * w + 2160 * w**2)
+    obj = one(["--exact", "--scheme", "dual-three-point", "--tension", "-1/48"], SQUARE)
+    check(exact(obj, "area") == want and obj["tension"] == "-1/48", f"dual-three-point at -1/48: {obj}")
+
+    # A mask of your own: Chaikin's, under another name, written as fractions or decimals.
+    for name, points in inputs:
+        chaikin = one(["--exact", "--scheme", "chaikin", "--degree", "3"], points)
+        for mask in ("1/4,3/4,3/4,1/4", "0.25, 0.75, 0.75, 0.25"):
+            mine = one(["--exact", "--mask", mask, "--name", "mine", "--degree", "3"], points)
+            check(mine["scheme"] == "mine" and mine["mask"] == ["1/4", "3/4", "3/4", "1/4"],
+                  f"--mask {mask}: labels {mine}")
+            check(values(mine) == values(chaikin), f"{name}, --mask {mask}: {mine} != chaikin {chaikin}")
+        check_close(f"{name}, Chaikin's mask, double",
+                    values(one(["--mask", "1/4,3/4,3/4,1/4"], points)), values(one(["--scheme", "chaikin"], points)))
+    check(one(["--mask", "1/4,3/4,3/4,1/4"], WHALE)["scheme"] == "custom", "the default name of a mask")
+    obj = one(["--mask", "1/4,3/4,3/4,1/4", "--name", 'say "hi"\\'], WHALE)
+    check(obj["scheme"] == 'say "hi"\\', f"a name with quotes: {obj['scheme']!r}")
+
+    # The table names the tension or the mask.
+    code, out, err = run(["--scheme", "four-point", "--tension", "1/10"], WHALE)
+    check(code == 0 and out.startswith("four-point (tension 1/10): 5 control points"), f"table: {out!r}")
+    code, out, err = run(["--mask", "1/4,3/4,3/4,1/4", "--name", "mine"], WHALE)
+    check(code == 0 and out.startswith("mine (mask 1/4, 3/4, 3/4, 1/4): 5 control points"), f"table: {out!r}")
+
+    # Pictures: a family at another tension and a mask, with axes also at degree 0.
+    os.makedirs(WORK, exist_ok=True)
+    control = [(float(F(x)), float(F(y))) for x, y in (l.split() for l in WHALE.splitlines())]
+    for args, label in [(["--scheme", "four-point", "--tension", "1/10"], "\u03c9 = 1/10"),
+                        (["--mask", "1/4,3/4,3/4,1/4", "--name", "mine"], "mine")]:
+        path = os.path.join(WORK, "run-time.svg")
+        if os.path.exists(path):
+            os.remove(path)
+        objs = run_json(["--exact"] + args, WHALE)
+        code, out, err = run(args + ["--degree", "0", "--svg", path], WHALE)
+        check(code == 0 and err == "", f"--svg {args}: exit {code}, {err!r}")
+        check_svg_file(path, [objs[0]["scheme"]], control, objs)
+        text = open(path, encoding="utf-8").read()
+        check(label in text, f"--svg {args}: no {label!r} in the picture")
+    check("<title>mine: mask 1/4, 3/4, 3/4, 1/4</title>" in text, "the picture names the mask")
+
 
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
           "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
-          "overflow": check_overflow}
+          "overflow": check_overflow, "run_time": check_run_time}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:
