@@ -2,8 +2,10 @@
 // The table kernel for tables known only at run time (custom.hpp's schemes): the same global
 // form, the same grouping of terms by all factors but the last y (table_kernel.hpp), the same
 // chunked frame and lanes, but with the groups read from vectors instead of template arguments.
-// Leaves are loaded from the frame (in L1) instead of being held in registers, and the loops
-// have run-time trip counts; everything else, including the rounding, is as for generated tags.
+// Leaves are loaded from the frame (in L1) instead of being held in registers, and groups are
+// taken in another order (sorted by their number of leaves, not by first leaf), so results
+// agree with a generated tag of the same mask to a few ulps of the terms' magnitudes, not
+// bit for bit; the error bounds are the same.
 
 #include <cmath>
 #include <cstddef>
