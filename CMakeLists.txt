@@ -19,11 +19,12 @@ else()
   set(SUBMOMENTS_TOP_LEVEL OFF)
 endif()
 
-# Everything but the headers is for working on submoments itself; turn it all off with
-# -DSUBMOMENTS_DEVELOPER=OFF to just install the headers.
-option(SUBMOMENTS_DEVELOPER "Build the tests, the generator, the command and the benchmarks" ${SUBMOMENTS_TOP_LEVEL})
+# The headers, and the generator for schemes of your own (submoments_add_scheme) wherever GMP
+# is found, are for everyone; the rest is for working on submoments itself: turn it off with
+# -DSUBMOMENTS_DEVELOPER=OFF (and the generator with -DSUBMOMENTS_BUILD_GENERATOR=OFF).
+option(SUBMOMENTS_DEVELOPER "Build the tests, the command and the benchmarks" ${SUBMOMENTS_TOP_LEVEL})
 option(SUBMOMENTS_BUILD_TESTS "Build the test suite (needs Catch2 2, GMP, Eigen)" ${SUBMOMENTS_DEVELOPER})
-option(SUBMOMENTS_BUILD_GENERATOR "Build the table generator (needs GMP)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_GENERATOR "Build and install submoments-generate when GMP is found" ON)
 option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -44,9 +45,14 @@ target_include_directories(submoments INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 include(cmake/install.cmake)
+include(cmake/submoments-add-scheme.cmake)
 
 if(SUBMOMENTS_BUILD_GENERATOR)
-  add_subdirectory(generator)
+  if(TARGET submoments::rational)
+    add_subdirectory(generator)
+  else()
+    message(STATUS "submoments: GMP (gmpxx) not found: no submoments-generate, no submoments_add_scheme")
+  endif()
 endif()
 if(SUBMOMENTS_BUILD_CLI)
   add_subdirectory(cli)

@@ -1,7 +1,9 @@
 # Installation and the CMake package:
-#   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen])
-# gives submoments::submoments (headers, standard library only) and, when asked for,
-# submoments::rational (adds GMP's gmpxx and gmp) and submoments::eigen (adds Eigen3::Eigen).
+#   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen generator])
+# gives submoments::submoments (headers, standard library only), the function
+# submoments_add_scheme and, when asked for, submoments::rational (adds GMP's gmpxx and gmp),
+# submoments::eigen (adds Eigen3::Eigen) and submoments::generate (the generator, installed
+# when it was built; generator/CMakeLists.txt installs it).
 include(CMakePackageConfigHelpers)
 
 # The optional targets in the build tree too (tests, command line tool), where their
@@ -33,10 +35,12 @@ install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENT
 configure_package_config_file(cmake/submoments-config.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   INSTALL_DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
-# Headers only: the same package serves every architecture.
+# Headers, and a generator that only runs on the build machine: the same package serves every
+# target architecture.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
+  ${CMAKE_CURRENT_LIST_DIR}/submoments-add-scheme.cmake
   DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})

@@ -1,19 +1,24 @@
 # The table generator: a thin front end over the library's exact solver (solver/*.hpp), on GMP.
-find_library(SUBMOMENTS_GMP_LIBRARY gmp REQUIRED)
-find_library(SUBMOMENTS_GMPXX_LIBRARY gmpxx REQUIRED)
-find_path(SUBMOMENTS_GMPXX_INCLUDE gmpxx.h REQUIRED)
-
+# Installed with the package as its component "generator" (the imported target
+# submoments::generate), for submoments_add_scheme.
 add_executable(submoments-generate main.cpp schemes.cpp emit.cpp)
 add_executable(submoments::generate ALIAS submoments-generate)
+set_target_properties(submoments-generate PROPERTIES EXPORT_NAME generate)
 target_compile_features(submoments-generate PRIVATE cxx_std_17)
-target_include_directories(submoments-generate PRIVATE ${SUBMOMENTS_GMPXX_INCLUDE})
-target_link_libraries(submoments-generate PRIVATE submoments ${SUBMOMENTS_GMPXX_LIBRARY} ${SUBMOMENTS_GMP_LIBRARY})
+target_link_libraries(submoments-generate PRIVATE submoments::rational)
 # The solver's inner loops dominate the regeneration time: optimise even in debug builds.
 target_compile_options(submoments-generate PRIVATE -O2)
 
-# Rewrites the checked-in tables (and the tests' tensors).
-add_custom_target(submoments-regenerate
-  COMMAND submoments-generate --out ${PROJECT_SOURCE_DIR}/include/submoments/tables
-          --tensors ${PROJECT_SOURCE_DIR}/tests/tables/data
-  COMMENT "Regenerating include/submoments/tables and tests/tables/data"
-  VERBATIM)
+install(TARGETS submoments-generate EXPORT submoments-generator-targets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT submoments-generator-targets NAMESPACE submoments::
+  DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+
+if(SUBMOMENTS_DEVELOPER)
+  # Rewrites the checked-in tables (and the tests' tensors).
+  add_custom_target(submoments-regenerate
+    COMMAND submoments-generate --out ${PROJECT_SOURCE_DIR}/include/submoments/tables
+            --tensors ${PROJECT_SOURCE_DIR}/tests/tables/data
+    COMMENT "Regenerating include/submoments/tables and tests/tables/data"
+    VERBATIM)
+endif()
