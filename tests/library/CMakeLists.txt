@@ -59,15 +59,25 @@ endif()
 if(TARGET submoments::rational AND TARGET submoments::eigen)
   list(APPEND _consumers components)
 endif()
+if(TARGET submoments::generate)
+  # schemes_subdirectory takes the sources with add_subdirectory instead of the prefix.
+  list(APPEND _consumers schemes schemes_subdirectory)
+endif()
 foreach(_consumer IN LISTS _consumers)
+  if(_consumer STREQUAL "schemes_subdirectory")
+    set(_where -DSUBMOMENTS_SOURCE_TREE=${PROJECT_SOURCE_DIR})
+  else()
+    set(_where -DCMAKE_PREFIX_PATH=${_prefix})
+  endif()
   add_test(NAME "package: ${_consumer} builds and runs"
     COMMAND ${CMAKE_CTEST_COMMAND}
       --build-and-test ${PROJECT_SOURCE_DIR}/tests/package/${_consumer}
                        ${CMAKE_CURRENT_BINARY_DIR}/package-${_consumer}
       --build-generator ${CMAKE_GENERATOR}
       --build-makeprogram ${CMAKE_MAKE_PROGRAM}
-      --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-                      -DCMAKE_BUILD_TYPE=Release
+      --build-options ${_where} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
       --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
-  set_tests_properties("package: ${_consumer} builds and runs" PROPERTIES FIXTURES_REQUIRED submoments_package)
+  if(NOT _consumer STREQUAL "schemes_subdirectory")
+    set_tests_properties("package: ${_consumer} builds and runs" PROPERTIES FIXTURES_REQUIRED submoments_package)
+  endif()
 endforeach()
