@@ -136,6 +136,7 @@ std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
     out << "    static constexpr std::string_view tension = \"" << scheme.tension << "\";"
         << (scheme.tension.empty() ? "  // no tension parameter" : "") << "\n";
     out << "    static constexpr int support = " << solved.support() << ";  // control points per facet (m)\n";
+    out << "    static constexpr int arity = " << solved.arity() << ";  // 2: binary, 3: ternary, ...\n";
     out << "    static constexpr int max_degree = " << t.max_degree << ";\n";
     out << "    // m when the facets are uniform B-spline pieces of order m, else 0\n";
     out << "    static constexpr int bspline_order = " << submoments::bspline_order(solved.mask) << ";\n";
@@ -143,8 +144,9 @@ std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
     out << "    static constexpr long generated_for_version = " << SUBMOMENTS_VERSION << ";\n";
     out << "    static constexpr int moment_count = (max_degree + 1) * (max_degree + 2) / 2;\n";
     out << "    static constexpr int term_width = max_degree + 2;\n";
-    out << "    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m\n";
-    out << "    static constexpr std::int64_t mask_numerators[support + 1] = {";
+    out << "    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j < mask_size\n";
+    out << "    static constexpr int mask_size = " << solved.mask.size() << ";\n";
+    out << "    static constexpr std::int64_t mask_numerators[mask_size] = {";
     for (std::size_t j = 0; j < solved.mask.size(); ++j)
         out << (j ? ", " : "") << mpz_class(solved.mask[j] * mask_denominator).get_str();
     out << "};\n    static constexpr std::int64_t mask_denominator = " << mask_denominator.get_str() << ";\n";

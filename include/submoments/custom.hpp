@@ -45,7 +45,9 @@ public:
 
     const std::string& name() const { return name_; }
     /// m, the number of control points per facet (after dropping zero end weights).
-    int support() const { return static_cast<int>(mask_.size()) - 1; }
+    int support() const { return facet_support(mask_); }
+    /// 2 for a binary scheme, 3 for a ternary one, ...
+    int arity() const { return mask_arity(mask_); }
     /// The largest degree p + q of its tables; -1 when it holds none.
     int max_degree() const { return max_degree_; }
     /// The mask a_0 .. a_m that was solved (zero end weights dropped).
@@ -208,8 +210,9 @@ auto mass_properties(const custom_scheme& s, const Points& points, const detail:
 /// subdivide<Scheme>(points) for a scheme solved at run time; empty when `s` holds no scheme.
 template <class Points, class = detail::enable_if_range<Points>>
 auto subdivide(const custom_scheme& s, const Points& points) {
-    if (!s) return decltype(detail::subdivide_with(s.mask_numerators().data(), 1, 2, points)){};
-    return detail::subdivide_with(s.mask_numerators().data(), s.mask_denominator(), s.support(), points);
+    if (!s) return decltype(detail::subdivide_with(s.mask_numerators().data(), 1, 3, 2, points)){};
+    return detail::subdivide_with(s.mask_numerators().data(), s.mask_denominator(),
+                                  static_cast<int>(s.mask().size()), s.arity(), points);
 }
 
 }  // namespace submoments

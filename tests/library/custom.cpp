@@ -261,3 +261,96 @@ TEST_CASE("custom: solving times (printed)") {
         WARN(std::string(family.name) << " (m = " << s.support() << "), degrees 0 - 2: " << seconds * 1e3 << " ms");
     }
 }
+
+namespace {
+
+// The ternary interpolatory four-point scheme of Hassan, Ivrissimtzis, Dodgson and Sabin:
+// Q[3i] = P[i], Q[3i+1] = a0 P[i-1] + a1 P[i] + a2 P[i+1] + a3 P[i+2], Q[3i+2] its mirror, with
+// a0 = -1/18 - mu/6, a1 = 13/18 + mu/2, a2 = 7/18 - mu/2, a3 = -1/18 + mu/6; as a mask a_0 .. a_10.
+std::vector<mpq_class> ternary_four_point(const mpq_class& mu) {
+    const mpq_class a0 = frac(-1, 18) - mu / 6, a1 = frac(13, 18) + mu / 2, a2 = frac(7, 18) - mu / 2,
+                    a3 = frac(-1, 18) + mu / 6;
+    return {a3, a0, 0, a2, a1, 1, a1, a2, 0, a0, a3};
+}
+
+// (1 + z + z^2)^M / 3^(M-1): the ternary B-spline of order M.
+std::vector<mpq_class> ternary_bspline(int order) {
+    std::vector<mpz_class> c{1};
+    for (int e = 0; e < order; ++e) {
+        std::vector<mpz_class> next(c.size() + 2, 0);
+        for (std::size_t i = 0; i < c.size(); ++i)
+            for (std::size_t j = 0; j < 3; ++j) next[i + j] += c[i];
+        c = next;
+    }
+    mpz_class scale;
+    mpz_ui_pow_ui(scale.get_mpz_t(), 3, static_cast<unsigned long>(order - 1));
+    std::vector<mpq_class> mask;
+    for (const auto& v : c) {
+        mask.emplace_back(v, scale);
+        mask.back().canonicalize();
+    }
+    return mask;
+}
+
+}  // namespace
+
+TEST_CASE("custom: ternary B-splines have the binary B-splines' limit curves (and their segments)") {
+    std::mt19937_64 rng(3);
+    const auto quadratic = sm::solve_scheme(ternary_bspline(3), 3, "ternary-quadratic");
+    const auto cubic = sm::solve_scheme(ternary_bspline(4), 3, "ternary-cubic");
+    REQUIRE(quadratic);
+    REQUIRE(cubic);
+    CHECK(quadratic.arity() == 3);
+    CHECK(quadratic.support() == 3);
+    CHECK(quadratic.bspline_order() == 3);
+    CHECK(cubic.support() == 4);
+    CHECK(cubic.bspline_order() == 4);
+    for (std::size_t n : {1, 3, 8}) {
+        const auto p = test::random_rational_polygon(rng, n);
+        require_same_moments<3>(sm::moments<3>(quadratic, p), sm::moments<sm::chaikin, 3>(p));
+        require_same_moments<3>(sm::moments<3>(cubic, p), sm::moments<sm::cubic_bspline, 3>(p));
+        const auto segments = test::bspline_segments(p, 4);
+        const auto m = sm::moments<3>(cubic, p);
+        for (int d = 0; d <= 3; ++d)
+            for (int q = 0; q <= d; ++q) CHECK((*m)(d - q, q) == test::segment_moment(segments, d - q, q));
+        // One ternary step: 3n points, the same moments exactly.
+        const auto finer = sm::subdivide(cubic, p);
+        REQUIRE(finer.size() == 3 * n);
+        require_same_moments<3>(sm::moments<3>(cubic, finer), sm::moments<3>(cubic, p));
+    }
+}
+
+TEST_CASE("custom: the ternary interpolatory four-point scheme: invariance, calibration, limit polygons") {
+    const auto s = sm::solve_scheme(ternary_four_point(frac(1, 11)), 2, "ternary-four-point");
+    REQUIRE(s);
+    CHECK(s.arity() == 3);
+    CHECK(s.support() == 5);
+    CHECK(s.bspline_order() == 0);
+    std::mt19937_64 rng(31);
+    const auto p = test::random_rational_polygon(rng, 7);
+    // Exact invariance under one ternary step, which keeps the old points.
+    const auto finer = sm::subdivide(s, p);
+    REQUIRE(finer.size() == 21);
+    for (std::size_t i = 0; i < p.size(); ++i) CHECK(finer[3 * i] == p[i]);
+    require_same_moments<2>(sm::moments<2>(s, finer), sm::moments<2>(s, p));
+    // The calibration polygon: the unit square with each corner M - 1 = 4 times encloses exactly it.
+    std::vector<qpoint> square;
+    for (const auto& corner : unit_square)
+        for (int r = 0; r < 4; ++r) square.push_back(corner);
+    const auto m = sm::moments<2>(s, square);
+    REQUIRE(m);
+    CHECK((*m)(0, 0) == 1);
+    CHECK((*m)(1, 0) == frac(1, 2));
+    CHECK((*m)(1, 1) == frac(1, 4));
+    // The limit of subdivided polygons: the polygon's own moments converge to the scheme's.
+    std::vector<std::array<double, 2>> curve;
+    for (const auto& v : p) curve.push_back({v[0].get_d(), v[1].get_d()});
+    const auto target = sm::moments<2>(s, curve);
+    REQUIRE(target);
+    for (int step = 0; step < 7; ++step) curve = sm::subdivide(s, curve);
+    const auto polygon = sm::moments<sm::linear, 2>(curve);
+    REQUIRE(polygon);
+    for (int d = 0; d <= 2; ++d)
+        for (int q = 0; q <= d; ++q)
+            CHECK((*polygon)(d - q, q) == Approx((*target)(d - q, q)).epsilon(1e-6).margin(1e-6));
+}

@@ -142,7 +142,8 @@ template <class R, class = void>
 inline constexpr bool is_curve_range = false;
 template <class R>
 inline constexpr bool is_curve_range<R, std::enable_if_t<!std::is_void_v<typename range_element<R>::type>>> =
-    is_point_range<typename range_element<R>::type>;
+    !is_point_range<R> && is_point_range<typename range_element<R>::type>;  // points first: an Eigen
+                                                                            // vector is both
 
 template <class R, class = void>
 struct coordinate_of_range {

@@ -67,16 +67,24 @@ struct degree_forms {
     double seconds = 0;
 };
 
-/// The refinement matrices S^1, S^2 (m x m) of a mask a_0 .. a_m.
+/// The refinement matrices S^1 .. S^k (M x M, M the facet support) of a k-ary mask a_0 .. a_m.
+/// A facet depends on the control points P_{-M+1} .. P_0 (local index u = j + M - 1); its sub-facet
+/// h (0-based) on the refined points Q_{h-M+1} .. Q_h, with Q_i = sum_j a_{i - k j} P_j, so
+/// S^h[r][u] = a((k - 1)(M - 1) + h + r - k u). For k = 2 that is the paper's
+/// S1[r][i] = a(m + r - 2i), S2[r][i] = a(m + r + 1 - 2i) (1-based r, i).
 inline std::vector<std::vector<std::vector<mpq_class>>> refinement_matrices(const std::vector<mpq_class>& mask) {
     const int m = static_cast<int>(mask.size()) - 1;
+    const int k = mask_arity(mask);
+    const int support = facet_support(mask);
     auto a = [&](int j) { return j < 0 || j > m ? mpq_class(0) : mask[static_cast<std::size_t>(j)]; };
-    std::vector<std::vector<std::vector<mpq_class>>> s(2, std::vector<std::vector<mpq_class>>(
-                                                              static_cast<std::size_t>(m), std::vector<mpq_class>(static_cast<std::size_t>(m))));
-    // With 1-based r, i: S1[r][i] = a(m + r - 2i), S2[r][i] = a(m + r + 1 - 2i).
-    for (int h = 0; h < 2; ++h)
-        for (int r = 0; r < m; ++r)
-            for (int i = 0; i < m; ++i) s[h][r][i] = a(m - 1 + r - 2 * i + h);
+    const auto size = static_cast<std::size_t>(support);
+    std::vector<std::vector<std::vector<mpq_class>>> s(
+        static_cast<std::size_t>(k), std::vector<std::vector<mpq_class>>(size, std::vector<mpq_class>(size)));
+    for (int h = 0; h < k; ++h)
+        for (int r = 0; r < support; ++r)
+            for (int u = 0; u < support; ++u)
+                s[static_cast<std::size_t>(h)][static_cast<std::size_t>(r)][static_cast<std::size_t>(u)] =
+                    a((k - 1) * (support - 1) + h + r - k * u);
     return s;
 }
 
@@ -95,10 +103,10 @@ inline std::size_t power(std::size_t base, int exponent) {
 
 using integer_matrix = std::vector<std::vector<std::int64_t>>;  // m x m
 
-/// S^h scaled by the mask's common denominator, so that its entries are integers.
+/// S^h, h < k, scaled by the mask's common denominator, so that their entries are integers.
 struct scaled_refinement {
     std::int64_t scale = 1;
-    integer_matrix s[2];
+    std::vector<integer_matrix> s;
 };
 
 /// False (and `error` says why) when the mask's denominators are too large for 64-bit integers.
@@ -112,7 +120,8 @@ inline bool scale_refinement(const std::vector<mpq_class>& mask, scaled_refineme
     }
     r.scale = scale.get_si();
     const std::size_t m = matrices[0].size();
-    for (int h = 0; h < 2; ++h) {
+    r.s.resize(matrices.size());
+    for (std::size_t h = 0; h < matrices.size(); ++h) {
         r.s[h].assign(m, std::vector<std::int64_t>(m));
         for (std::size_t i = 0; i < m; ++i)
             for (std::size_t j = 0; j < m; ++j) {
@@ -147,8 +156,8 @@ inline std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> invariance
     for (std::size_t target = 0; target < index.multiset_count(); ++target) {
         const std::vector<int>& in = index.multiset(target);
         // For each h: c(alpha) = sum over orderings a of alpha of prod_l S^h[a_l][in_l].
-        std::vector<std::vector<std::int64_t>> c(2);
-        for (int h = 0; h < 2; ++h) {
+        std::vector<std::vector<std::int64_t>> c(r.s.size());
+        for (std::size_t h = 0; h < r.s.size(); ++h) {
             std::fill(by_multiset.begin(), by_multiset.end(), 0);
             for_each_tuple(m, d + 1, [&](const std::vector<int>& a) {
                 std::int64_t product = 1;
@@ -158,7 +167,7 @@ inline std::vector<std::vector<std::pair<std::size_t, std::int64_t>>> invariance
             c[h] = by_multiset;
         }
         for (int j = 0; j < m; ++j) {
-            for (int h = 0; h < 2; ++h)
+            for (std::size_t h = 0; h < r.s.size(); ++h)
                 for (std::size_t alpha = 0; alpha < index.multiset_count(); ++alpha) {
                     if (c[h][alpha] == 0) continue;
                     for (int b = 0; b < m; ++b) {
@@ -334,7 +343,7 @@ inline bool invariant(const reduced_index& index, const scaled_refinement& r, co
     const int m = index.support(), d = index.degree();
     const std::vector<mpz_class> tensor = full_tensor(index, reduced);
     std::vector<mpz_class> total(tensor.size(), 0);
-    for (int h = 0; h < 2; ++h) {
+    for (std::size_t h = 0; h < r.s.size(); ++h) {
         std::vector<mpz_class> t = tensor, next(tensor.size());
         for (int axis = 0; axis < d + 2; ++axis) {
             const std::size_t stride = power(static_cast<std::size_t>(m), d + 1 - axis);
@@ -451,7 +460,7 @@ struct invariance_system {
 
 /// Step 1: the checks on the input, and the system (E - I) x = 0 of Corollary 1, scaled to
 /// integers. The system is built and lifted in 64-bit integers: every entry of s^(d+2) E,
-/// summed over the (d+1)! orderings and both halves, times the number of unknowns, must stay
+/// summed over the (d+1)! orderings and the k sub-facets, times the number of unknowns, must stay
 /// below 2^62.
 inline std::optional<invariance_system> build_system(const std::vector<mpq_class>& mask, int degree,
                                                      std::string& error) {
@@ -465,15 +474,14 @@ inline std::optional<invariance_system> build_system(const std::vector<mpq_class
         error = "degrees 0 to 4 are supported";
         return std::nullopt;
     }
-    const int m = static_cast<int>(mask.size()) - 1;
-    invariance_system sys{reduced_index(m, degree), {}, {}, {}, {}, {}};
+    invariance_system sys{reduced_index(facet_support(mask), degree), {}, {}, {}, {}, {}};
     if (!scale_refinement(mask, sys.refinement, error)) return std::nullopt;
     const scaled_refinement& r = sys.refinement;
     std::int64_t largest = 0;
     for (const auto& s : r.s)
         for (const auto& row : s)
             for (std::int64_t v : row) largest = std::max(largest, v < 0 ? -v : v);
-    mpz_class bound = 2 * sys.index.size();
+    mpz_class bound = r.s.size() * sys.index.size();
     for (int k = 1; k <= degree + 1; ++k) bound *= k;
     for (int k = 0; k < degree + 2; ++k) bound *= std::max<std::int64_t>(largest, r.scale);
     if (bound >= mpz_class(1) << 62) {

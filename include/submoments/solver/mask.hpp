@@ -130,21 +130,59 @@ inline std::vector<mpq_class> trimmed_mask(std::vector<mpq_class> mask) {
     return mask;
 }
 
-/// Why a mask cannot be handled, or "" when it can. The solver relies on the mask being
-/// symmetric (a_j = a_{m-j}) and on m >= 2 after trimming; a binary scheme's even and odd
-/// weights each sum to 1 (so all of them sum to 2).
+/// The arity k of a scheme (2 binary, 3 ternary, ...): the sum of its weights, when that is a
+/// whole number of at least 2; else 0.
+inline int mask_arity(const std::vector<mpq_class>& mask) {
+    mpq_class sum = 0;
+    for (const auto& a : mask) sum += a;
+    if (sum.get_den() != 1 || sum < 2 || sum > 16) return 0;
+    return static_cast<int>(sum.get_num().get_si());
+}
+
+/// M, the number of control points one facet depends on: the support m / (k - 1) of the basis
+/// function of a k-ary mask a_0 .. a_m (m for a binary scheme); 0 when that is not a whole number.
+inline int facet_support(const std::vector<mpq_class>& mask) {
+    const int k = mask_arity(mask);
+    const int m = static_cast<int>(mask.size()) - 1;
+    if (k < 2 || m < 0 || m % (k - 1) != 0) return 0;
+    return m / (k - 1);
+}
+
+/// Why a mask cannot be handled, or "" when it can. A k-ary scheme's weights sum to k and those
+/// of each residue class mod k to 1 (it reproduces constants); the solver also relies on the
+/// mask being symmetric (a_j = a_{m-j}), on the basis support m / (k - 1) being a whole number
+/// of at least 2 (after trimming zero end weights).
 inline std::string mask_problem(const std::vector<mpq_class>& untrimmed) {
     if (untrimmed.empty()) return "the mask is empty";
     const std::vector<mpq_class> mask = trimmed_mask(untrimmed);
     if (mask.size() < 3)
         return "the mask has fewer than 3 weights (zero end weights not counted), so a facet would depend on "
                "fewer than 2 points";
-    mpq_class even = 0, odd = 0;
-    for (std::size_t j = 0; j < mask.size(); ++j) (j % 2 == 0 ? even : odd) += mask[j];
-    if (even + odd != 2) return "the weights sum to " + mpq_class(even + odd).get_str() + ", not 2";
-    if (even != 1 || odd != 1)
-        return "the even weights sum to " + even.get_str() + " and the odd ones to " + odd.get_str() +
-               ", not 1 each, so the scheme does not reproduce constants";
+    mpq_class sum = 0;
+    for (const auto& a : mask) sum += a;
+    const int k = mask_arity(mask);
+    if (k == 0)
+        return "the weights sum to " + sum.get_str() +
+               ", not 2 (binary) or another whole number k from 3 to 16 (a k-ary scheme)";
+    for (int r = 0; r < k; ++r) {
+        mpq_class part = 0;
+        for (std::size_t j = static_cast<std::size_t>(r); j < mask.size(); j += static_cast<std::size_t>(k)) part += mask[j];
+        if (part != 1) {
+            if (k == 2) {
+                mpq_class odd = sum - part;
+                return r == 0 ? "the even weights sum to " + part.get_str() + " and the odd ones to " + odd.get_str() +
+                                    ", not 1 each, so the scheme does not reproduce constants"
+                              : "the odd weights sum to " + part.get_str() + ", not 1, so the scheme does not reproduce constants";
+            }
+            return "the weights a_j with j = " + std::to_string(r) + " mod " + std::to_string(k) + " sum to " +
+                   part.get_str() + ", not 1, so the " + std::to_string(k) + "-ary scheme does not reproduce constants";
+        }
+    }
+    const int m = static_cast<int>(mask.size()) - 1;
+    if (m % (k - 1) != 0)
+        return "the basis support m / (k - 1) = " + std::to_string(m) + "/" + std::to_string(k - 1) +
+               " is not a whole number, which the solver needs (facets of whole control points)";
+    if (m / (k - 1) < 2) return "a facet would depend on fewer than 2 points";
     for (std::size_t j = 0; j < mask.size(); ++j)
         if (mask[j] != mask[mask.size() - 1 - j])
             return "the mask is not symmetric (a_" + std::to_string(j) + " != a_" +
@@ -153,22 +191,31 @@ inline std::string mask_problem(const std::vector<mpq_class>& untrimmed) {
     return "";
 }
 
-/// m when the (trimmed) mask is that of the uniform B-spline of order m, a_j = C(m, j) / 2^(m-1)
-/// (its facets are polynomial pieces, which the evaluators integrate by quadrature), else 0.
+/// M when the (trimmed) mask is that of the k-ary uniform B-spline of order M, the coefficients
+/// of (1 + z + .. + z^(k-1))^M / k^(M-1) (for k = 2, C(M, j) / 2^(M-1)): its limit curve is the
+/// B-spline curve of order M of the control points, whose facets are polynomial pieces that the
+/// evaluators integrate by quadrature. Else 0.
 inline int bspline_order(const std::vector<mpq_class>& untrimmed) {
     const std::vector<mpq_class> mask = trimmed_mask(untrimmed);
-    if (mask.size() < 3) return 0;
-    const int m = static_cast<int>(mask.size()) - 1;
-    mpz_class binomial = 1;
-    mpz_class scale;
-    mpz_ui_pow_ui(scale.get_mpz_t(), 2, static_cast<unsigned long>(m - 1));
-    for (int j = 0; j <= m; ++j) {
-        mpq_class expected(binomial, scale);
-        expected.canonicalize();
-        if (mask[static_cast<std::size_t>(j)] != expected) return 0;
-        binomial = binomial * (m - j) / (j + 1);
+    const int k = mask_arity(mask);
+    const int M = facet_support(mask);
+    if (k < 2 || M < 2) return 0;
+    std::vector<mpz_class> poly{1};  // (1 + z + .. + z^(k-1))^M
+    for (int e = 0; e < M; ++e) {
+        std::vector<mpz_class> next(poly.size() + static_cast<std::size_t>(k - 1), 0);
+        for (std::size_t i = 0; i < poly.size(); ++i)
+            for (int j = 0; j < k; ++j) next[i + static_cast<std::size_t>(j)] += poly[i];
+        poly = std::move(next);
     }
-    return m;
+    if (poly.size() != mask.size()) return 0;
+    mpz_class scale;
+    mpz_ui_pow_ui(scale.get_mpz_t(), static_cast<unsigned long>(k), static_cast<unsigned long>(M - 1));
+    for (std::size_t j = 0; j < mask.size(); ++j) {
+        mpq_class expected(poly[j], scale);
+        expected.canonicalize();
+        if (mask[j] != expected) return 0;
+    }
+    return M;
 }
 
 }  // namespace submoments

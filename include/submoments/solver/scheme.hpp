@@ -68,7 +68,8 @@ inline global_table lay_out(const std::vector<degree_forms>& forms, int support)
 struct solved_scheme {
     std::vector<mpq_class> mask;       ///< the trimmed mask a_0 .. a_m that was solved
     std::vector<degree_forms> forms;   ///< degrees 0 .. max_degree
-    int support() const { return static_cast<int>(mask.size()) - 1; }
+    int support() const { return facet_support(mask); }
+    int arity() const { return mask_arity(mask); }
 };
 
 /// Solves the scheme of `mask` (zero end weights trimmed by trimmed_mask) for degrees

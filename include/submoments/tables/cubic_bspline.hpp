@@ -26,6 +26,7 @@ struct cubic_bspline {
     static constexpr std::string_view name = "cubic-bspline";
     static constexpr std::string_view tension = "";  // no tension parameter
     static constexpr int support = 4;  // control points per facet (m)
+    static constexpr int arity = 2;  // 2: binary, 3: ternary, ...
     static constexpr int max_degree = 3;
     // m when the facets are uniform B-spline pieces of order m, else 0
     static constexpr int bspline_order = 4;
@@ -33,8 +34,9 @@ struct cubic_bspline {
     static constexpr long generated_for_version = 200;
     static constexpr int moment_count = (max_degree + 1) * (max_degree + 2) / 2;
     static constexpr int term_width = max_degree + 2;
-    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m
-    static constexpr std::int64_t mask_numerators[support + 1] = {1, 4, 6, 4, 1};
+    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j < mask_size
+    static constexpr int mask_size = 5;
+    static constexpr std::int64_t mask_numerators[mask_size] = {1, 4, 6, 4, 1};
     static constexpr std::int64_t mask_denominator = 8;
     static constexpr std::size_t term_count = 654;
     static constexpr std::uint32_t term_begin[11] = {

@@ -26,6 +26,7 @@ struct dual_three_point {
     static constexpr std::string_view name = "dual-three-point";
     static constexpr std::string_view tension = "1/32";
     static constexpr int support = 5;  // control points per facet (m)
+    static constexpr int arity = 2;  // 2: binary, 3: ternary, ...
     static constexpr int max_degree = 3;
     // m when the facets are uniform B-spline pieces of order m, else 0
     static constexpr int bspline_order = 0;
@@ -33,8 +34,9 @@ struct dual_three_point {
     static constexpr long generated_for_version = 200;
     static constexpr int moment_count = (max_degree + 1) * (max_degree + 2) / 2;
     static constexpr int term_width = max_degree + 2;
-    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j = 0 .. m
-    static constexpr std::int64_t mask_numerators[support + 1] = {-3, 5, 30, 30, 5, -3};
+    // the subdivision mask a_j = mask_numerators[j] / mask_denominator, j < mask_size
+    static constexpr int mask_size = 6;
+    static constexpr std::int64_t mask_numerators[mask_size] = {-3, 5, 30, 30, 5, -3};
     static constexpr std::int64_t mask_denominator = 32;
     static constexpr std::size_t term_count = 1408;
     static constexpr std::uint32_t term_begin[11] = {
