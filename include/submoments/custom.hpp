@@ -25,7 +25,9 @@
 
 #include "detail/nearest_double.hpp"
 #include "detail/runtime_kernel.hpp"
+#include "extrusion.hpp"
 #include "rational.hpp"
+#include "shape_moments.hpp"
 #include "solver/mask.hpp"
 #include "solver/scheme.hpp"
 
@@ -210,6 +212,26 @@ auto subdivide(const custom_scheme& s, const Points& points) {
     using T = typename detail::point_access<Points>::value_type;
     if (!s) return std::vector<std::array<T, 2>>{};
     return detail::subdivide_with(s.mask_numerators().data(), s.mask_denominator(), s.support(), points);
+}
+
+// Applications: shape descriptors and extrusion, for a scheme solved at run time.
+
+/// shape_moments<Scheme>(points) for a scheme solved at run time: no_table when `s` holds no
+/// scheme or was solved to a degree below 3 (the compile-time check of the tags becomes a status).
+template <class Points, class = detail::enable_if_range<Points>>
+auto shape_moments(const custom_scheme& s, const Points& points) {
+    using T = typename detail::point_access<Points>::value_type;
+    return detail::shape_moments_from<T>(detail::custom_local<3>(s, points));
+}
+
+/// extruded_mass_properties<Scheme>(points, z0, z1, density) for a scheme solved at run time
+/// (no_table as for moments).
+template <class Points, class = detail::enable_if_range<Points>>
+auto extruded_mass_properties(const custom_scheme& s, const Points& points, const detail::coordinate_t<Points>& z0,
+                              const detail::coordinate_t<Points>& z1, const detail::coordinate_t<Points>& density = 1) {
+    using T = typename detail::point_access<Points>::value_type;
+    using C = typename detail::evaluator<T>::compute;
+    return detail::extruded_from<T>(detail::custom_local<2>(s, points), C(z0), C(z1), C(density));
 }
 
 }  // namespace submoments

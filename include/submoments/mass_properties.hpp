@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "detail/local_centroid.hpp"
+#include "detail/orientation.hpp"
 #include "moments.hpp"
 
 namespace submoments {
@@ -40,24 +41,12 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
     if (local.state == status::ok && !evaluator<T>::finite(density)) return R(status::non_finite_input);
     const auto c = local_centroid<T>(local);
     if (c.state != status::ok) return R(c.state);
-    // Central moments straight from the local frame (no shift to the origin and back).
-    const C& cx = c.x;
-    const C& cy = c.y;
-    C a = local(0, 0);
-    C mu20 = local(2, 0) - cx * local(1, 0);
-    C mu11 = local(1, 1) - cx * local(0, 1);
-    C mu02 = local(0, 2) - cy * local(0, 1);
-    if (a < 0) {  // clockwise: report the positive mass of the enclosed region
-        a = -a;
-        mu20 = -mu20;
-        mu11 = -mu11;
-        mu02 = -mu02;
-    }
+    const auto s = second_moments_about(local, c);  // clockwise: the positive mass of the region
     C larger;
     C smaller;
     C angle;
-    evaluator<T>::principal_axes(mu20, mu11, mu02, larger, smaller, angle);
-    const C values[] = {density * a, density * (mu20 + mu02), mu20, mu11, mu02, larger, smaller, angle};
+    evaluator<T>::principal_axes(s.mu20, s.mu11, s.mu02, larger, smaller, angle);
+    const C values[] = {density * s.area, density * (s.mu20 + s.mu02), s.mu20, s.mu11, s.mu02, larger, smaller, angle};
     T out[8];
     for (int i = 0; i < 8; ++i) {
         if (!evaluator<T>::finite(values[i]) || !evaluator<T>::narrow(values[i], out[i])) {

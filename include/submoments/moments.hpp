@@ -26,7 +26,10 @@ result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local);
 /// All raw moments M_{p,q} with p + q <= D of one curve, as returned (inside a result) by
 /// moments(). The moments are signed and weighted by the winding number: a counter-clockwise
 /// simple curve gives positive area, a clockwise one the negated moments, a figure eight the
-/// difference of its lobes. A default-constructed moment_set reads 0 everywhere.
+/// difference of its lobes. (mass_properties, shape_moments and extruded_mass_properties
+/// instead negate every moment when the signed area is negative, so that a simple curve gives
+/// positive area either way, as OpenCV's contour moments do.) A default-constructed moment_set
+/// reads 0 everywhere.
 template <class T, int D>
 class moment_set {
 public:

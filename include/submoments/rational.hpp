@@ -2,13 +2,16 @@
 /// @file
 /// Exact moments for mpq_class coordinates (GMP's C++ interface, link gmpxx and gmp, or the
 /// CMake target submoments::rational). Include it besides, or instead of, submoments.hpp;
-/// then moments, area, centroid, mass_properties and subdivide accept points with mpq_class
-/// coordinates and return exact values.
+/// then moments, area, centroid, central_moments, mass_properties, shape_moments,
+/// extruded_mass_properties and subdivide accept points with mpq_class coordinates and return
+/// exact values.
 ///
-/// The one exception to exactness: mass_data::principal_moments and principal_angle need
-/// square roots and arc tangents; they are computed in double from the exact central
-/// moments (scaled by a power of two into the range of double, and back exactly) and stored
-/// as the mpq_class of that result: about 16 significant digits, at any magnitude.
+/// The exceptions to exactness need square roots and arc tangents: mass_data::principal_moments
+/// and principal_angle, extruded_mass_data::principal_moments (those of the xy block) and
+/// principal_axes, and shape_moment_set::nu30, nu21, nu12, nu03 (through sqrt(m00), exact when
+/// m00 is the square of a rational). They are computed in double from the exact values (scaled
+/// by a power of two into the range of double, and back exactly) and stored as the mpq_class of
+/// that result: about 16 significant digits, at any magnitude.
 
 #include <gmpxx.h>
 
@@ -56,34 +59,59 @@ struct evaluator<mpq_class, void> {
         bool any = false;
         for (const mpq_class* v : {&a, &b, &c}) {
             if (sgn(*v) == 0) continue;
-            const long exponent = static_cast<long>(mpz_sizeinbase(v->get_num_mpz_t(), 2)) -
-                                  static_cast<long>(mpz_sizeinbase(v->get_den_mpz_t(), 2));
-            e = any ? std::max(e, exponent) : exponent;
+            e = any ? std::max(e, binary_exponent(*v)) : binary_exponent(*v);
             any = true;
         }
-        const auto scaled = [e](const mpq_class& v) {
-            mpq_class s;
-            if (e >= 0) {
-                mpq_div_2exp(s.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-            } else {
-                mpq_mul_2exp(s.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
-            }
-            return s.get_d();  // |s| < 2 for the largest entry; tiny ones may round to 0
-        };
+        // |scaled| < 2 for the largest entry; tiny ones may round to 0
+        const auto scaled = [e](const mpq_class& v) { return times_power_of_two(v, -e).get_d(); };
         double l = 0;
         double s = 0;
         double t = 0;
         evaluator<double>::principal_axes(scaled(a), scaled(b), scaled(c), l, s, t);
-        larger = l;
-        smaller = s;
+        larger = times_power_of_two(mpq_class(l), e);
+        smaller = times_power_of_two(mpq_class(s), e);
         angle = t;
-        if (e >= 0) {
-            mpq_mul_2exp(larger.get_mpq_t(), larger.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-            mpq_mul_2exp(smaller.get_mpq_t(), smaller.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-        } else {
-            mpq_div_2exp(larger.get_mpq_t(), larger.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
-            mpq_div_2exp(smaller.get_mpq_t(), smaller.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+    }
+
+    // Exact when v is the square of a rational (both of its reduced terms are squares);
+    // otherwise through double like principal_axes: v scaled by an even power of two, 4^-k,
+    // into [1/2, 4), the root scaled back by 2^k exactly, so about 16 significant digits at any
+    // magnitude. v >= 0.
+    static mpq_class square_root(const mpq_class& v) {
+        if (sgn(v) <= 0) return 0;
+        if (mpz_perfect_square_p(v.get_num_mpz_t()) && mpz_perfect_square_p(v.get_den_mpz_t())) {
+            mpq_class r;
+            mpz_sqrt(r.get_num_mpz_t(), v.get_num_mpz_t());
+            mpz_sqrt(r.get_den_mpz_t(), v.get_den_mpz_t());
+            return r;  // already in lowest terms: the roots of coprime integers are coprime
         }
+        const long e = binary_exponent(v);
+        const long k = (e >= 0 ? e : e - 1) / 2;  // floor(e / 2)
+        return times_power_of_two(mpq_class(std::sqrt(times_power_of_two(v, -2 * k).get_d())), k);
+    }
+
+    // Through double: the angles come from principal_axes, which is double already.
+    static void direction(const mpq_class& angle, mpq_class& c, mpq_class& s) {
+        c = std::cos(angle.get_d());
+        s = std::sin(angle.get_d());
+    }
+
+private:
+    // The binary exponent of v != 0, to within one: |v| lies in [2^(e-1), 2^(e+1)).
+    static long binary_exponent(const mpq_class& v) {
+        return static_cast<long>(mpz_sizeinbase(v.get_num_mpz_t(), 2)) -
+               static_cast<long>(mpz_sizeinbase(v.get_den_mpz_t(), 2));
+    }
+
+    // v * 2^e, exactly.
+    static mpq_class times_power_of_two(const mpq_class& v, long e) {
+        mpq_class r;
+        if (e >= 0) {
+            mpq_mul_2exp(r.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+        } else {
+            mpq_div_2exp(r.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+        }
+        return r;
     }
 };
 

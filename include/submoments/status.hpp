@@ -10,23 +10,27 @@ namespace submoments {
 enum class status {
     ok,                ///< The value is valid.
     no_points,         ///< The point range is empty (n == 0).
-    /// A coordinate is NaN or infinite (or a density is), or a result does not fit the
-    /// coordinate type: a moment or derived value overflowed to infinity although every input
-    /// was finite (e.g. float coordinates of size 1e20, whose area exceeds the range of float,
-    /// or double coordinates of size 1e80, whose second moments do).
+    /// A coordinate is NaN or infinite (or a density or an extrusion bound is), or a result
+    /// does not fit the coordinate type: a moment or derived value overflowed to infinity
+    /// although every input was finite (e.g. float coordinates of size 1e20, whose area exceeds
+    /// the range of float, or double coordinates of size 1e80, whose second moments do).
     /// Either way the input cannot be evaluated in T; convert to double or mpq_class.
     non_finite_input,
-    /// centroid, central_moments or mass_properties: there is no area to divide by, so no
-    /// division by zero (nor by rounding noise) happens. For mpq_class the area is exactly zero;
-    /// for float and double, |area| is at or below the rounding bound of its own computation (a
-    /// small multiple of eps times the sum of the magnitudes of the terms that make it up;
-    /// collinear or coincident control points, for instance), or so small that the centroid
-    /// overflows. The value is never a centroid made of rounding noise. area() and moments()
-    /// report a zero area as a valid value, never as this status.
+    /// centroid, central_moments, mass_properties, shape_moments or extruded_mass_properties:
+    /// there is no area to divide by, so no division by zero (nor by rounding noise) happens.
+    /// For mpq_class the area is exactly zero; for float and double, |area| is at or below the
+    /// rounding bound of its own computation (a small multiple of eps times the sum of the
+    /// magnitudes of the terms that make it up; collinear or coincident control points, for
+    /// instance), or so small that the centroid overflows. The value is never a centroid made
+    /// of rounding noise. area() and moments() report a zero area as a valid value, never as
+    /// this status.
     zero_area,
     /// A scheme solved at run time (custom.hpp) holds no table for this call: solving it failed
     /// (custom_scheme::error() says why), or it was solved to a lower degree than asked for.
     no_table,
+    /// extruded_mass_properties: the extent [z0, z1] holds no volume (z1 <= z0). A reversed
+    /// extent is not taken for its reversal: it is more likely a mistake than a wish.
+    empty_extent,
 };
 
 /// A short English sentence that says what `s` means.
@@ -37,6 +41,7 @@ constexpr const char* describe(status s) {
         case status::non_finite_input: return "a coordinate is not finite, or a moment overflows";
         case status::zero_area: return "the curve encloses zero area, so it has no centroid";
         case status::no_table: return "the scheme has no table for this degree (it failed to solve, or was solved to a lower degree)";
+        case status::empty_extent: return "the extrusion extent is empty: z1 must exceed z0";
     }
     return "unknown status";
 }

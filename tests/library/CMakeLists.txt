@@ -10,6 +10,8 @@ set(_library_tests
   centroid.cpp
   central_moments.cpp
   mass_properties.cpp
+  shape_moments.cpp
+  extrusion.cpp
   subdivide.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp)
@@ -33,16 +35,18 @@ catch_discover_tests(submoments_library_tests)
 
 # Readable compile errors: each snippet must fail to compile with its static_assert message.
 foreach(_case
-    "degree_too_high|D exceeds the largest moment degree"
-    "unsupported_points|points must be a contiguous range"
-    "unsupported_coordinate|coordinates must be float, double")
+    "moments|degree_too_high|D exceeds the largest moment degree"
+    "moments|unsupported_points|points must be a contiguous range"
+    "moments|unsupported_coordinate|coordinates must be float, double"
+    "shape_moments|shape_moments_six_point|shape_moments needs the moments of degree 3")
   string(REPLACE "|" ";" _case "${_case}")
-  list(GET _case 0 _name)
-  list(GET _case 1 _message)
-  add_test(NAME "moments: ${_name} is a readable compile error"
+  list(GET _case 0 _header)
+  list(GET _case 1 _name)
+  list(GET _case 2 _message)
+  add_test(NAME "${_header}: ${_name} is a readable compile error"
     COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
       -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_errors/${_name}.cpp)
-  set_tests_properties("moments: ${_name} is a readable compile error" PROPERTIES
+  set_tests_properties("${_header}: ${_name} is a readable compile error" PROPERTIES
     PASS_REGULAR_EXPRESSION "${_message}")
 endforeach()
 

@@ -45,6 +45,17 @@ std::vector<P> reversed(const std::vector<P>& p) {
     return std::vector<P>(p.rbegin(), p.rend());
 }
 
+/// A w x h rectangle centred at (cx, cy), its side of length w at `angle` to the x axis,
+/// counter-clockwise.
+inline std::vector<point> rectangle(double w, double h, double angle, double cx, double cy) {
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    std::vector<point> p;
+    for (const auto& v : std::vector<point>{{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}})
+        p.push_back({cx + c * v[0] - s * v[1], cy + s * v[0] + c * v[1]});
+    return p;
+}
+
 /// Control points on the slanted line y = 3x, out of order so that the curve runs back and
 /// forth: the enclosed area is zero. Written as decimals, so the doubles are collinear only up
 /// to their own rounding.

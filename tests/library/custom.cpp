@@ -207,6 +207,47 @@ TEST_CASE("custom: every evaluator takes a run-time scheme, in every coordinate 
     require_same_moments<2>(sm::moments<2>(s, finer), sm::moments<2>(s, whale));
 }
 
+TEST_CASE("custom: shape_moments and extruded_mass_properties take a run-time scheme") {
+    // The four-point scheme at its default tension 1/16, solved through degree 3: the same
+    // values as the tag, exactly.
+    const auto s = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 3);
+    REQUIRE(s);
+    const std::vector<qpoint> whale = {{0, 0}, {2, 0}, {2, 1}, {frac(1, 3), frac(1, 4)}, {0, 1}};
+    const auto a = sm::shape_moments(s, test::reversed(whale));
+    const auto b = sm::shape_moments<sm::four_point>(test::reversed(whale));
+    REQUIRE(a);
+    REQUIRE(b);
+    CHECK(a->m00 > 0);
+    CHECK(a->m21 == b->m21);
+    CHECK(a->mu03 == b->mu03);
+    CHECK(a->nu11 == b->nu11);
+    CHECK(a->nu30 == b->nu30);
+    CHECK(a->hu == b->hu);
+    const auto e = sm::extruded_mass_properties(s, whale, frac(-1, 2), 1, 3);
+    const auto f = sm::extruded_mass_properties<sm::four_point>(whale, frac(-1, 2), 1, 3);
+    REQUIRE(e);
+    REQUIRE(f);
+    CHECK(e->mass == f->mass);
+    CHECK(e->center == f->center);
+    CHECK(e->inertia == f->inertia);
+    CHECK(e->raw_moments == f->raw_moments);
+    std::vector<std::array<double, 2>> d;
+    for (const auto& v : whale) d.push_back({v[0].get_d(), v[1].get_d()});
+    const auto ed = sm::extruded_mass_properties(s, d, -0.5, 1.0, 3.0);
+    const auto sd = sm::shape_moments(s, d);
+    REQUIRE(ed);
+    REQUIRE(sd);
+    CHECK(ed->principal_moments[0] == Approx(f->principal_moments[0].get_d()).epsilon(1e-14));
+    CHECK(sd->hu[0] == Approx(b->hu[0].get_d()).epsilon(1e-14));
+    // Solved to degree 2: extrusion works, shape descriptors report the missing degree.
+    const auto low = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 2);
+    REQUIRE(low);
+    CHECK(sm::shape_moments(low, d).status() == sm::status::no_table);
+    CHECK(sm::extruded_mass_properties(low, d, 0.0, 1.0));
+    CHECK(sm::shape_moments(sm::custom_scheme{}, d).status() == sm::status::no_table);
+    CHECK(sm::extruded_mass_properties(sm::custom_scheme{}, d, 0.0, 1.0).status() == sm::status::no_table);
+}
+
 TEST_CASE("custom: bad masks and missing degrees are reported, never thrown") {
     const auto check_error = [](const std::vector<mpq_class>& mask, int degree, const char* phrase) {
         const auto s = sm::solve_scheme(mask, degree);

@@ -16,18 +16,7 @@
 
 namespace sm = submoments;
 
-namespace {
-
-std::vector<test::point> rectangle(double w, double h, double angle, double cx, double cy) {
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
-    std::vector<test::point> p;
-    for (const auto& v : std::vector<test::point>{{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}})
-        p.push_back({cx + c * v[0] - s * v[1], cy + s * v[0] + c * v[1]});
-    return p;
-}
-
-}  // namespace
+using test::rectangle;
 
 TEST_CASE("mass_properties: a rectangle, in b2MassData conventions") {
     const double w = 4;

@@ -149,6 +149,15 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         }
     }
 
+    /// The square root of v >= 0 (the third-order normalised moments need sqrt(m00)).
+    static compute square_root(const compute& v) { return std::sqrt(v); }
+
+    /// The unit vector (cos, sin) of an angle (the principal axes of extruded_mass_properties).
+    static void direction(const compute& angle, compute& c, compute& s) {
+        c = std::cos(angle);
+        s = std::sin(angle);
+    }
+
     /// Converts a finite result to T; false when it does not fit.
     static bool narrow(const compute& v, T& out) {
         if constexpr (!std::is_same_v<T, compute>) {

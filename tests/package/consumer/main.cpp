@@ -76,6 +76,18 @@ int main() {
     check(submoments::mass_properties<linear>(dxy.data(), 4)->mass == 8.0, "mass_properties (const double*, literal)");
     check(submoments::mass_properties<linear>(dxy.data(), n, 0.5)->mass == 4.0, "mass_properties (const double*, int, density)");
 
+    // A 3D body: the box extruded over [0, 3]; and OpenCV's shape moments of the smooth outline.
+    const auto prism = submoments::extruded_mass_properties<linear>(box, 0.0f, 3.0f, 0.5f);
+    check(static_cast<bool>(prism) && std::fabs(prism->mass - 12.0f) < 1e-5f, "extruded mass = density * 8 * 3");
+    check(std::fabs(prism->inertia[2][2] - 12.0f * 20.0f / 12.0f) < 1e-4f, "extruded inertia about z");
+    check(submoments::extruded_mass_properties<linear>(xy.data(), n, 0.0f, 3.0f)->mass == 24.0f,
+          "extruded_mass_properties (float*, int)");
+    check(submoments::extruded_mass_properties<linear>(box, 1.0f, 1.0f).status() == submoments::status::empty_extent,
+          "an empty extent");
+    const auto shape = submoments::shape_moments<submoments::cubic_bspline>(box);
+    check(static_cast<bool>(shape) && shape->m00 > 0 && shape->hu[0] > 0, "shape moments");
+    check(submoments::shape_moments<linear>(xy.data(), size)->m00 == 8.0f, "shape_moments (float*, size_t)");
+
     if (failures == 0) std::printf("consumer: all checks passed\n");
     return failures == 0 ? 0 : 1;
 }
