@@ -524,6 +524,9 @@ def check_run_time():
             check(values(mine) == values(chaikin), f"{name}, --mask {mask}: {mine} != chaikin {chaikin}")
         check_close(f"{name}, Chaikin's mask, double",
                     values(one(["--mask", "1/4,3/4,3/4,1/4"], points)), values(one(["--scheme", "chaikin"], points)))
+        # The ternary quadratic B-spline (1 + z + z^2)^3 / 9 has Chaikin's limit curve.
+        ternary = one(["--exact", "--mask", "1/9,1/3,2/3,7/9,2/3,1/3,1/9", "--degree", "3"], points)
+        check(values(ternary) == values(chaikin), f"{name}, ternary quadratic B-spline: {ternary} != chaikin")
     check(one(["--mask", "1/4,3/4,3/4,1/4"], WHALE)["scheme"] == "custom", "the default name of a mask")
     obj = one(["--mask", "1/4,3/4,3/4,1/4", "--name", 'say "hi"\\'], WHALE)
     check(obj["scheme"] == 'say "hi"\\', f"a name with quotes: {obj['scheme']!r}")

@@ -70,13 +70,14 @@ TEST_CASE("holes: the sum of the curves, far from the origin, for every scheme")
         CHECK(both->area < (*m_outer)(0, 0));
         const double cx = ((*m_outer)(1, 0) + (*m_hole)(1, 0)) / area;
         CHECK(both->centroid[0] == Approx(cx).epsilon(1e-15));
-        // Subdivision of each curve keeps the moments of the region.
+        // Subdivision of each curve keeps the moments of the region, up to the rounding of the
+        // new points: about 1e6 eps = 2e-10 in each coordinate, so 1e-9 of the area here.
         const auto finer = sm::subdivide<S>(region);
         REQUIRE(finer.size() == 3);
         CHECK(finer[1].empty());
         const auto again = sm::area<S>(finer);
         REQUIRE(again);
-        CHECK(*again == Approx(both->area).epsilon(1e-12));
+        CHECK(*again == Approx(both->area).epsilon(1e-9));
     });
 }
 
