@@ -22,6 +22,9 @@ if(TARGET submoments::eigen)
 endif()
 
 add_executable(submoments_library_tests ${_library_tests})
+# custom.cpp runs the exact solver (six-point in seconds when optimised, minutes when not): keep
+# it optimised in every build type, as the generator is.
+set_source_files_properties(custom.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 target_link_libraries(submoments_library_tests PRIVATE submoments::submoments submoments_test_main)
 if(TARGET submoments::rational)
   target_link_libraries(submoments_library_tests PRIVATE submoments::rational)
