@@ -15,6 +15,13 @@
 
 namespace submoments {
 
+/// An interval of tensions: its ends as exact rationals ("-1/8", "19/40"), each one in the
+/// interval or not.
+struct tension_interval {
+    std::string_view low, high;
+    bool low_included = false, high_included = false;
+};
+
 /// A family of binary schemes with a tension parameter ω.
 struct scheme_family {
     std::string_view name;     ///< as on the command line, e.g. "four-point"
@@ -24,6 +31,11 @@ struct scheme_family {
     /// they are consistent; whether a limit curve exists is not something it can see.
     std::string_view known_range;
     std::vector<mpq_class> (*mask)(const mpq_class& omega);  ///< a_0 .. a_m at ω
+    /// The paper's figure of the centroid as the tension varies: the tensions traced, the part
+    /// drawn thick (where the scheme is known to be smooth), and the tensions whose curves are
+    /// shown beside the path.
+    tension_interval traced, valid;
+    std::vector<std::string_view> exhibits;
 };
 
 namespace detail {
@@ -43,23 +55,31 @@ inline const std::array<scheme_family, 4>& scheme_families() {
          [](const mpq_class& w) {
              const mpq_class a = -3 * w, b = fraction(1, 4) - 3 * w, c = fraction(3, 4) + 6 * w;
              return std::vector<mpq_class>{a, b, c, c, b, a};
-         }},
+         },
+         {"-1/8", "1/7"}, {"-1/48", "1/32", true, true}, {"-1/24", "-1/96", "1/64", "3/64"}},
         {"four-point", "1/16", "C1 for 0 < w < 0.19273 (Hechler, Moessner, Reif); w = 0 is linear",
          [](const mpq_class& w) {
              const mpq_class a = -w, b = fraction(1, 2) + w;
              return std::vector<mpq_class>{a, 0, b, 1, b, 0, a};
-         }},
+         },
+         // The paper traces up to 0.475. Its valid range ends at the cubic root
+         // w* = 0.19272924926481202520..., here its continued fraction convergent 2e-13 below.
+         {"-5/8", "19/40"}, {"0", "30139/156380", true, false}, {"-1/6", "1/32", "1/8", "1/3"}},
         {"dual-c2-four-point", "1/128", "C2 for 0 < w <= 1/48; w = 0 is Chaikin",
          [](const mpq_class& w) {
              const mpq_class a = -5 * w, b = -7 * w, c = fraction(1, 4) + 3 * w, d = fraction(3, 4) + 9 * w;
              return std::vector<mpq_class>{a, b, c, d, d, c, b, a};
-         }},
+         },
+         {"-3/64", "1/8"}, {"0", "1/48", false, true}, {"-3/64", "1/256", "1/24", "1/12"}},
         {"six-point", "1/96",
          "C2 near w = 1/96 (Weissman); 3/256 is Deslauriers-Dubuc, 0 the four-point scheme at 1/16",
          [](const mpq_class& w) {
              const mpq_class a = w, b = fraction(-1, 16) - 3 * w, c = fraction(9, 16) + 2 * w;
              return std::vector<mpq_class>{a, 0, b, 0, c, 1, c, 0, b, 0, a};
-         }},
+         },
+         // No figure in the paper. Valid: C2 by the contraction test on 4 a(z) / (1 + z)^3 (a
+         // power with norm below 1, checked from w = 0.002 to 0.0428), rounded in to 1/24.
+         {"-1/64", "1/16"}, {"0", "1/24", false, true}, {"0", "3/256", "1/96", "1/48"}},
     }};
     return families;
 }
