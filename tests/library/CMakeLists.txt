@@ -13,7 +13,7 @@ set(_library_tests
   subdivide.cpp
   holes.cpp)
 if(TARGET submoments::rational)
-  list(APPEND _library_tests rational.cpp custom.cpp)
+  list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
 endif()
 if(TARGET submoments::eigen)
   list(APPEND _library_tests eigen.cpp)
