@@ -5,9 +5,12 @@ if(NOT TARGET submoments::rational)
 endif()
 
 # Everything but main, so that the tests can link the parser and the writers.
-add_library(submoments_cli_core STATIC number.cpp points.cpp option_values.cpp output.cpp svg.cpp)
+add_library(submoments_cli_core STATIC number.cpp points.cpp option_values.cpp output.cpp svg.cpp
+            output_file.cpp usage_text.cpp tension_samples.cpp trace_options.cpp trace.cpp trace_output.cpp
+            trace_svg.cpp trace_command.cpp)
 target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(submoments_cli_core PUBLIC submoments::rational)
+find_package(Threads REQUIRED)  # the trace solves its tensions on every core
+target_link_libraries(submoments_cli_core PUBLIC submoments::rational Threads::Threads)
 target_compile_features(submoments_cli_core PUBLIC cxx_std_17)
 target_compile_options(submoments_cli_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 # Reading text dominates the command's time: one instruction set (the baseline) compiles the

@@ -1,19 +1,23 @@
 // The submoments command: moments of the region bounded by a subdivision curve (a built-in
 // scheme, a family at another tension, or a mask of your own), read from a point file, printed
-// as a table or JSON, optionally drawn as SVG.
+// as a table or JSON, optionally drawn as SVG. `submoments trace ...` is the subcommand of
+// trace_command.hpp.
 
 #include "analysis.hpp"
+#include "command_status.hpp"
 #include "number.hpp"
 #include "option_values.hpp"
 #include "output.hpp"
+#include "output_file.hpp"
 #include "points.hpp"
 #include "svg.hpp"
+#include "trace_command.hpp"
+#include "usage_text.hpp"
 
 #include <submoments/rational.hpp>
 #include <submoments/version.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -26,8 +30,6 @@
 namespace {
 
 using namespace submoments_cli;
-
-constexpr int exit_ok = 0, exit_output_failed = 1, exit_bad_input = 2;
 
 struct options {
     std::string scheme = "all";
@@ -65,33 +67,6 @@ std::string family_names() {
     return names;
 }
 
-// `text` broken at spaces into lines of at most `width` characters, all but the first
-// indented by `indent` spaces (the first is already as far in).
-std::string wrapped(const std::string& text, std::size_t indent, std::size_t width = 86) {
-    std::string out, line;
-    std::size_t start = 0;
-    while (start < text.size()) {
-        std::size_t end = text.find(' ', start);
-        if (end == std::string::npos) end = text.size();
-        const std::string word = text.substr(start, end - start);
-        if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
-            out += line + "\n" + std::string(indent, ' ');
-            line.clear();
-        }
-        line += (line.empty() ? "" : " ") + word;
-        start = end + 1;
-    }
-    return out + line + "\n";
-}
-
-// One option of the usage text: its name in a column of its own, then what it does.
-std::string option_help(const std::string& option, const std::string& text) {
-    constexpr std::size_t column = 17;
-    std::string head = "  " + option;
-    head += std::string(head.size() < column ? column - head.size() : 1, ' ');
-    return head + wrapped(text, column);
-}
-
 // The scheme names come from the registry of built-in schemes and the list of families.
 std::string usage() {
     std::string families;
@@ -99,6 +74,7 @@ std::string usage() {
         families += (families.empty() ? "" : ", ") + std::string(f.name) + " " + std::string(f.tension);
     return "usage: submoments [--scheme NAME|all] [--tension W] [--mask LIST [--name NAME]]\n"
            "                  [--degree D] [--exact] [--json] [--svg FILE] [FILE]\n"
+           "       submoments trace --scheme FAMILY ... (see submoments trace --help)\n"
            "\n"
            "Area, centroid and moments of the region enclosed by the closed subdivision curve\n"
            "whose control points are read from FILE (or standard input, also as \"-\").\n"
@@ -267,10 +243,6 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
     return combination_fits(o, error);
 }
 
-void complain(const std::string& message) {
-    std::fprintf(stderr, "submoments: %s\n", message.c_str());
-}
-
 std::string base_name(const std::string& path) {
     const auto slash = path.find_last_of('/');
     return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -321,20 +293,16 @@ int run(const options& o, const run_time_scheme* custom, const std::vector<std::
                                   ": " + std::to_string(points.size()) +
                                   (points.size() == 1 ? " control point" : " control points") +
                                   (o.exact ? ", exact" : "");
-        const std::string picture = svg_picture(title, panels);
-        std::FILE* file = std::fopen(o.svg.c_str(), "wb");
-        bool written = file && std::fwrite(picture.data(), 1, picture.size(), file) == picture.size();
-        const int saved_errno = errno;
-        if (file && std::fclose(file) != 0) written = false;
-        if (!written) {
-            complain("cannot write " + quoted_path(o.svg) + ": " + std::strerror(saved_errno ? saved_errno : errno));
+        std::string error;
+        if (!write_file(o.svg, svg_picture(title, panels), error)) {
+            complain(error);
             return exit_bad_input;
         }
     }
 
-    const std::string text = o.json ? json_output(reports) : text_output(reports);
-    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
-        complain(std::string("cannot write the output: ") + std::strerror(errno));
+    std::string error;
+    if (!write_standard_output(o.json ? json_output(reports) : text_output(reports), error)) {
+        complain(error);
         return exit_output_failed;
     }
     return exit_ok;
@@ -343,6 +311,7 @@ int run(const options& o, const run_time_scheme* custom, const std::vector<std::
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "trace") == 0) return trace_command(argc - 1, argv + 1);
     options o;
     std::string error;
     if (!parse_options(argc, argv, o, error)) {

@@ -1,5 +1,7 @@
 #include "svg.hpp"
 
+#include "svg_basics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,39 +15,13 @@ constexpr double max_plot_height = 280, min_plot_height = 150;
 constexpr double padding = 14, title_height = 40;
 constexpr int max_columns = 4;
 
-constexpr const char* curve_color = "#1f4e8c";
-constexpr const char* fill_color = "#dbe8f5";
-constexpr const char* polygon_color = "#8a8a8a";
-constexpr const char* moment_color = "#c0392b";
-
-std::string num(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.2f", v);
-    std::string s = buffer;
-    if (s == "-0.00") s = "0.00";
-    return s;
-}
-
-std::string escaped(std::string_view text) {
-    std::string r;
-    for (char c : text) {
-        switch (c) {
-        case '&': r += "&amp;"; break;
-        case '<': r += "&lt;"; break;
-        case '>': r += "&gt;"; break;
-        case '"': r += "&quot;"; break;
-        default:
-            r += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
-        }
-    }
-    return r;
-}
-
-std::string approx(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
+using svg_basics::approx;
+using svg_basics::curve_color;
+using svg_basics::escaped;
+using svg_basics::fill_color;
+using svg_basics::moment_color;
+using svg_basics::num;
+using svg_basics::polygon_color;
 
 // "17/16 ≈ 1.0625" when the exact value is short, otherwise the approximation alone.
 std::string caption_value(const quantity& v, bool exact) {

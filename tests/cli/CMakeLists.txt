@@ -4,7 +4,8 @@ if(NOT TARGET submoments-cli)
   return()  # configured with SUBMOMENTS_BUILD_CLI=OFF
 endif()
 
-add_executable(test_cli_parsing test_number.cpp test_points.cpp test_option_values.cpp)
+add_executable(test_cli_parsing test_number.cpp test_points.cpp test_option_values.cpp test_tension_samples.cpp
+               test_trace_options.cpp)
 target_link_libraries(test_cli_parsing PRIVATE submoments_cli_core submoments_test_main)
 submoments_strict_warnings(test_cli_parsing)
 catch_discover_tests(test_cli_parsing TEST_PREFIX "cli.")
@@ -22,7 +23,7 @@ if(NOT Python3_Interpreter_FOUND)
   message(WARNING "python3 not found: the tests that run the submoments command are skipped")
   return()
 endif()
-foreach(_check paper_values json exact_and_double bad_input svg overflow run_time)
+foreach(_check paper_values json exact_and_double bad_input svg overflow run_time trace)
   add_test(NAME cli.command.${_check}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_command.py ${_check}
                    $<TARGET_FILE:submoments-cli> ${PROJECT_SOURCE_DIR}/cli/examples

@@ -2,7 +2,7 @@
 """Runs the submoments command and checks what it prints (Python 3, standard library only).
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
-CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time.
+CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time, trace.
 """
 import json
 import math
@@ -551,9 +551,120 @@ def check_run_time():
     check("<title>mine: mask 1/4, 3/4, 3/4, 1/4</title>" in text, "the picture names the mask")
 
 
+# ---------------------------------------------------------------------------
+FOUR_POINT_EXHIBITS = [F(-1, 6), F(1, 32), F(1, 8), F(1, 3)]
+
+
+def trace_lines(args, stdin=""):
+    """The JSON lines of `submoments trace ARGS --json`, and its standard error."""
+    code, out, err = run(["trace"] + args + ["--json"], stdin)
+    check(code == 0, f"trace {args}: exit status {code}, stderr {err!r}")
+    return [json.loads(line) for line in out.splitlines()], err
+
+
+def check_trace():
+    """submoments trace: the centroid as the tension varies, and the moments as functions of it."""
+    # Every tension has a scheme here: one line per sample and exhibit, in order of tension.
+    objs, err = trace_lines(["--scheme", "four-point", "--range", "0,1/4", "--samples", "10"])
+    check(err == "", f"trace 0,1/4: stderr {err!r}")
+    check(len(objs) == 10 + 4, f"trace 0,1/4: {len(objs)} lines, want 14")
+    check(all(list(o) == ["scheme", "tension", "exhibit", "valid", "area", "centroid"] for o in objs),
+          f"trace keys: {objs[0]}")
+    tensions = [F(o["tension"]) for o in objs]
+    check(tensions == sorted(tensions), f"trace: tensions not in order: {tensions}")
+    check(sorted(F(o["tension"]) for o in objs if o["exhibit"]) == FOUR_POINT_EXHIBITS, "trace: the exhibits")
+    check(all(0 < F(o["tension"]) < F(1, 4) for o in objs if not o["exhibit"]),
+          "trace: samples lie strictly inside the range")
+    w_star = F(30139, 156380)  # the family's stand-in for the end of the valid range
+    check(all(o["valid"] == (0 <= F(o["tension"]) < w_star) for o in objs), "trace: valid flags")
+    check(all(isinstance(o["area"], float) and all(isinstance(c, float) for c in o["centroid"]) for o in objs),
+          "trace without --exact: numbers")
+
+    # The defaults: the paper's whale and its figure's tensions; w = -1/2 has no scheme.
+    objs, err = trace_lines(["--scheme", "four-point", "--exact"])
+    samples = [o for o in objs if not o["exhibit"]]
+    exhibits = [o for o in objs if o["exhibit"]]
+    check(len(samples) + 1 == 200 and len(exhibits) == 4, f"trace defaults: {len(samples)} samples, {len(exhibits)} exhibits")
+    check(err.count("\n") == 1 and err.startswith("submoments: trace: skipped 1 of 204 tensions")
+          and "w = -1/2 (" in err, f"trace defaults: stderr {err!r}")
+    check(all(isinstance(o["area"], str) and FRACTION.fullmatch(o["area"])
+              and all(isinstance(c, str) and FRACTION.fullmatch(c) for c in o["centroid"]) for o in exhibits),
+          "trace --exact: the exhibits are exact fractions")
+    check(all(isinstance(o["area"], float) for o in samples), "trace --exact: the samples stay double")
+    # The exhibit 1/32 is what the command gives at that tension.
+    at = one(["--scheme", "four-point", "--tension", "1/32", "--exact"], WHALE)
+    exhibit = next(o for o in exhibits if o["tension"] == "1/32")
+    check(exhibit["area"] == at["area"] and exhibit["centroid"] == at["centroid"],
+          f"trace exhibit 1/32 {exhibit} != submoments --tension 1/32 {at}")
+    sample = min(samples, key=lambda o: abs(F(o["tension"]) - F(1, 16)))
+    direct = one(["--scheme", "four-point", "--tension", sample["tension"]], WHALE)
+    check(abs(sample["area"] - direct["area"]) <= 1e-14 * abs(direct["area"]), f"trace sample {sample} vs {direct}")
+    # The whale by default, or from a file: the same.
+    code, from_file, err = run(["trace", "--scheme", "dual-three-point", "--samples", "5", "--exact",
+                                os.path.join(EXAMPLES, "whale.txt")])
+    code, default, err = run(["trace", "--scheme", "dual-three-point", "--samples", "5", "--exact"])
+    check(code == 0 and from_file == default and "exhibits, exact:" in default, f"trace table:\n{default}")
+
+    # Nothing to trace, or no tension with a scheme: exit 2, one line, nothing written.
+    os.makedirs(WORK, exist_ok=True)
+    svg = os.path.join(WORK, "trace-bad.svg")
+    for args, message in [
+        (["--range", "49/100,51/100", "--samples", "1", "--exhibits", "none"],
+         "trace: the algebra gives no scheme of four-point at any of the 1 tensions (at 1/2: "),
+        (["--range", "1/4,1/8"], "--range expects two numbers LO,HI with LO < HI, got \"1/4,1/8\""),
+        (["--range", "1/4,1/4"], "--range expects two numbers LO,HI with LO < HI"),
+        (["--samples", "0", "--exhibits", "none"], "nothing to trace"),
+        (["--symbolic", "--samples", "3"], "--symbolic gives the moments as functions of the tension"),
+    ]:
+        if os.path.exists(svg):
+            os.remove(svg)
+        code, out, err = run(["trace", "--scheme", "four-point", "--svg", svg] + args)
+        check(code == 2 and out == "" and err.count("\n") == 1 and err.startswith("submoments: ") and message in err,
+              f"trace {args}: exit {code}, stdout {out!r}, stderr {err!r}")
+        check(not os.path.exists(svg), f"trace {args}: an SVG was written despite the error")
+    code, out, err = run(["trace", "--range", "0,1"])
+    check(code == 2 and "trace needs --scheme FAMILY" in err, f"trace without a family: {err!r}")
+    code, out, err = run(["trace", "--help"])
+    check(code == 0 and out.startswith("usage: submoments trace") and "19/40" in out, "trace --help")
+
+    # --symbolic: the notes' four-point formula for the unit square, as text and as JSON.
+    code, out, err = run(["trace", "--scheme", "four-point", "--symbolic", "-"], SQUARE)
+    lines = dict(line.split(" = ", 1) for line in out.splitlines()[1:])
+    check(code == 0 and lines.get("area(w)") == "(3 + 7 w + 11 w^2 + 16 w^3) / (3 - 9 w + 27 w^2 - 24 w^3 + 48 w^4)",
+          f"trace --symbolic: {out!r} {err!r}")
+    obj = one(["trace", "--scheme", "four-point", "--symbolic", "-"], SQUARE)
+
+    def value(function, w):
+        return (sum(F(c) * w**i for i, c in enumerate(function["numerator"]))
+                / sum(F(c) * w**i for i, c in enumerate(function["denominator"])))
+    for w in (F(1, 16), F(-1, 6), F(3, 7)):
+        notes = (3 + 7 * w + 11 * w**2 + 16 * w**3) / (3 - 9 * w + 27 * w**2 - 24 * w**3 + 48 * w**4)
+        check(value(obj["area"], w) == notes, f"trace --symbolic --json: area at {w}")
+        check(value(obj["m10"], w) == notes / 2 and value(obj["m01"], w) == notes / 2,
+              f"trace --symbolic --json: the square's first moments at {w}")
+
+    # The picture: well-formed, the path thin and thick, each exhibit marked and drawn.
+    path = os.path.join(WORK, "trace-four-point.svg")
+    if os.path.exists(path):
+        os.remove(path)
+    code, out, err = run(["trace", "--scheme", "four-point", "--samples", "60", "--svg", path])
+    check(code == 0 and out, f"trace --svg: exit {code}, {err!r}")
+    root = ET.parse(path).getroot()  # well-formed XML
+    check(root.tag == SVG_NS + "svg", f"trace --svg: root {root.tag}")
+    classes = [e.get("class") or "" for e in root.iter()]
+    check("trace-path" in classes and "trace-path valid" in classes, "trace --svg: the path, thin and thick")
+    marks = sorted(F(e.get("data-tension")) for e in root.iter() if e.get("class") == "exhibit-mark")
+    check(marks == FOUR_POINT_EXHIBITS, f"trace --svg: marks {marks}")
+    groups = [e for e in root.iter(SVG_NS + "g") if e.get("class") == "exhibit"]
+    check(sorted(F(g.get("data-tension")) for g in groups) == FOUR_POINT_EXHIBITS, "trace --svg: exhibit pictures")
+    for g in groups:
+        curves = [e for e in g.iter() if e.get("class") == "limit-curve"]
+        check(len(curves) == 1 and len(points_of(curves[0])) >= 200, f"trace --svg: the curve of {g.get('data-tension')}")
+
+
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
           "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
-          "overflow": check_overflow, "run_time": check_run_time}
+          "overflow": check_overflow, "run_time": check_run_time, "trace": check_trace}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:
