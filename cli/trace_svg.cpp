@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace submoments_cli {
@@ -101,7 +102,7 @@ box plotted_region(const trace_options& o, const std::vector<traced_tension>& te
         if (t.valid || t.exhibit || !o.range.contains(t.tension)) core.add(x, y);
     }
     if (core.empty()) return all;
-    constexpr double reach = 3;  // how far beyond the core the plot may reach, in its sizes
+    constexpr double reach = 8;  // how far beyond the core the plot may reach, in its sizes
     const double size = std::max({core.width(), core.height(), 1e-9 * (std::abs(core.x0) + std::abs(core.y0) + 1)});
     box r;
     r.x0 = std::max(all.x0, core.x0 - reach * size);
@@ -293,7 +294,15 @@ double draw_legend(std::string& out, const trace_options& o, double top, double 
 
 std::string trace_picture(std::string_view title, const trace_options& o,
                           const std::vector<std::array<double, 2>>& control, const std::vector<traced_tension>& tensions) {
-    const box region = plotted_region(o, tensions);
+    box region = plotted_region(o, tensions);
+    if (!region.empty()) {  // a path that stays put (a symmetric curve) still gets a scale
+        const double least = 1e-3 * std::max({1.0, std::abs(region.x0), std::abs(region.y0)});
+        const double grow_x = std::max(0.0, least - region.width()) / 2, grow_y = std::max(0.0, least - region.height()) / 2;
+        region.x0 -= grow_x;
+        region.x1 += grow_x;
+        region.y0 -= grow_y;
+        region.y1 += grow_y;
+    }
     const bool any_exhibit = std::any_of(tensions.begin(), tensions.end(), [](const traced_tension& t) {
         return t.exhibit && t.no_scheme.empty() && finite(t);
     });
@@ -392,10 +401,13 @@ std::string trace_picture(std::string_view title, const trace_options& o,
             if (!first) first = &t;
             last = &t;
         }
+    std::optional<point> labelled;
     for (const auto* end : {first, last}) {
         if (!end || (end == last && first == last)) continue;
-        const point p = v.at(end->centroid[0].value, end->centroid[1].value);
+        point p = v.at(end->centroid[0].value, end->centroid[1].value);
         if (p.x < frame.x0 || p.x > frame.x1 || p.y < frame.y0 || p.y > frame.y1) continue;
+        if (labelled && std::hypot(p.x - labelled->x, p.y - labelled->y) < 16) p.y += 16;  // below the other
+        labelled = p;
         const std::string text = "\u03c9 \u2192 " + tension_label(end == first ? o.range.low : o.range.high);
         const bool room_right = p.x + 90 < frame.x1;  // else the label ends at the point
         out += "<text class=\"range-end\" x=\"" + num(room_right ? p.x + 6 : p.x - 6) + "\" y=\"" + num(p.y - 6) +
