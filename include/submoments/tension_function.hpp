@@ -110,8 +110,8 @@ inline std::string rational_function::to_string(std::string_view variable) const
 /// `points` (mpq_class coordinates, as the evaluators take them) under the family `family`, as
 /// rational functions of its tension. They are taken as confirmed when `checks` further
 /// tensions agree; beyond numerator and denominator degrees adding up to `max_total_degree`
-/// it gives up, and error() says so. Each tension costs one solve of the scheme to the degree:
-/// milliseconds for m <= 7, tenths of a second for the six-point scheme at degree 1.
+/// it gives up, and `error` says so. Each tension costs one solve of the scheme to the degree:
+/// milliseconds for m <= 7, about 0.1 s for the six-point scheme at degree 1.
 template <class Points, class = detail::enable_if_range<Points>>
 tension_moments moments_in_tension(std::string_view family, const Points& points, int degree = 1,
                                    int max_total_degree = 240, int checks = 3) {
