@@ -147,11 +147,11 @@ struct runtime_table {
             // Two accumulators: each group's multiply-add waits for the one two groups back.
             std::uint32_t g = moment_groups[mu];
             const std::uint32_t end = moment_groups[mu + 1];
-            for (; g + 2 <= end; g += 2) {
+            // Two copies of add_group, not three (no separate tail): each unrolls 16 runs.
+            for (; g < end; g += 2) {
                 add_group(groups[g], acc[0], acc_magnitude[0]);
-                add_group(groups[g + 1], acc[1], acc_magnitude[1]);
+                if (g + 1 < end) add_group(groups[g + 1], acc[1], acc_magnitude[1]);
             }
-            if (g < end) add_group(groups[g], acc[0], acc_magnitude[0]);
             sums.moment[mu] += acc[0] + acc[1];
             if constexpr (d == 0) sums.area_magnitude += acc_magnitude[0] + acc_magnitude[1];
         }
@@ -160,6 +160,74 @@ struct runtime_table {
 
 /// The B-spline orders whose quadrature kernels run-time schemes use (compiled per order).
 inline constexpr int runtime_quadrature_orders = 6;
+
+/// The job of a run-time chunk kernel that is not a table degree (contract.hpp's table_degree):
+/// the moments of degrees 1 .. D by quadrature of B-spline pieces of order m.
+template <int m, int D>
+struct bspline_quadrature {};
+
+/// Degrees 1 .. D by Gauss-Legendre quadrature (without their factor 1/(p+1), as for tags);
+/// M_{0,0} is the table's, a job of its own.
+template <class V, int m, int D>
+SUBMOMENTS_KERNEL_INLINE void run_quadrature(const chunk_frame<runtime_table::support>& frame, int count,
+                                             chunk_result& r, bspline_quadrature<m, D>) {
+    const auto& rule = gauss_rule<m, gauss_nodes(m, D)>::get();
+    sum_blocks<V, moment_count(D), 1>(
+        frame.data, count,
+        [&rule](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
+            gauss_block<m, D, runtime_table::y_start>(block, rule, sums.moment);
+        },
+        r);
+}
+
+template <class Job, class V>
+SUBMOMENTS_KERNEL_INLINE void run_runtime_job(const runtime_table& t, const chunk_frame<runtime_table::support>& frame,
+                                              int count, chunk_result& r) {
+    if constexpr (is_table_degree<Job>) {
+        constexpr int d = Job::degree;
+        sum_blocks<V, moment_count(d), table_program::first_moment(d)>(
+            frame.data, count,
+            [&t](const double* block, block_sums<V, moment_count(d)>& sums) SUBMOMENTS_INLINE_LAMBDA {
+                t.add_degree<d>(block, sums);
+            },
+            r);
+    } else {
+        run_quadrature<V>(frame, count, r, Job{});
+    }
+}
+
+// Each job compiled once per instruction set, whatever the points' type and the degree asked
+// for (moments<3> and moments<2> share the jobs of degrees 0 .. 2), as contract.hpp does for tags.
+template <class Job>
+[[gnu::noinline]] void runtime_job_baseline(const runtime_table& t, const chunk_frame<runtime_table::support>& frame,
+                                            int count, chunk_result& r) {
+    run_runtime_job<Job, baseline_vector>(t, frame, count, r);
+}
+
+#if SUBMOMENTS_X86_DISPATCH
+template <class Job>
+[[gnu::target("avx2,fma"), gnu::noinline]] void runtime_job_avx2(const runtime_table& t,
+                                                                 const chunk_frame<runtime_table::support>& frame,
+                                                                 int count, chunk_result& r) {
+    run_runtime_job<Job, vec4d>(t, frame, count, r);
+}
+
+template <class Job>
+[[gnu::target("avx512f,avx512dq,avx2,fma"), gnu::noinline]] void runtime_job_avx512(
+    const runtime_table& t, const chunk_frame<runtime_table::support>& frame, int count, chunk_result& r) {
+    run_runtime_job<Job, vec8d>(t, frame, count, r);
+}
+#endif
+
+template <class Job, isa Level>
+SUBMOMENTS_KERNEL_INLINE void call_runtime_job(const runtime_table& t, const chunk_frame<runtime_table::support>& frame,
+                                               int count, chunk_result& r) {
+#if SUBMOMENTS_X86_DISPATCH
+    if constexpr (Level == isa::avx512) return runtime_job_avx512<Job>(t, frame, count, r);
+    if constexpr (Level == isa::avx2) return runtime_job_avx2<Job>(t, frame, count, r);
+#endif
+    runtime_job_baseline<Job>(t, frame, count, r);
+}
 
 /// The chunk kernels of a run-time table through degree D (D <= its max_degree).
 template <int D>
@@ -171,39 +239,21 @@ struct runtime_kernels {
 
     template <isa Level, class V>
     SUBMOMENTS_KERNEL_INLINE void chunk(const chunk_frame<support>& frame, int count, chunk_result& r) const {
-        const runtime_table& t = table;
-        if (quadrature) {
-            switch (t.bspline_order) {
-                case 2: return quadrature_chunk<2, V>(frame, count, r);
-                case 3: return quadrature_chunk<3, V>(frame, count, r);
-                case 4: return quadrature_chunk<4, V>(frame, count, r);
-                case 5: return quadrature_chunk<5, V>(frame, count, r);
-                default: return quadrature_chunk<6, V>(frame, count, r);
+        call_runtime_job<table_degree<0>, Level>(table, frame, count, r);
+        if constexpr (D >= 1) {
+            if (quadrature) {
+                switch (table.bspline_order) {
+                    case 2: return call_runtime_job<bspline_quadrature<2, D>, Level>(table, frame, count, r);
+                    case 3: return call_runtime_job<bspline_quadrature<3, D>, Level>(table, frame, count, r);
+                    case 4: return call_runtime_job<bspline_quadrature<4, D>, Level>(table, frame, count, r);
+                    case 5: return call_runtime_job<bspline_quadrature<5, D>, Level>(table, frame, count, r);
+                    default: return call_runtime_job<bspline_quadrature<6, D>, Level>(table, frame, count, r);
+                }
             }
+            call_runtime_job<table_degree<1>, Level>(table, frame, count, r);
         }
-        sum_blocks<V, moment_count(D), 0>(
-            frame.data, count,
-            [&t](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
-                t.add_degree<0>(block, sums);
-                if constexpr (D >= 1) t.add_degree<1>(block, sums);
-                if constexpr (D >= 2) t.add_degree<2>(block, sums);
-                if constexpr (D >= 3) t.add_degree<3>(block, sums);
-            },
-            r);
-    }
-
-    /// M_{0,0} from the table, degrees 1 .. D by Gauss-Legendre quadrature of order m pieces.
-    template <int m, class V>
-    SUBMOMENTS_KERNEL_INLINE void quadrature_chunk(const chunk_frame<support>& frame, int count, chunk_result& r) const {
-        const runtime_table& t = table;
-        const auto& rule = gauss_rule<m, gauss_nodes(m, D)>::get();
-        sum_blocks<V, moment_count(D), 0>(
-            frame.data, count,
-            [&t, &rule](const double* block, block_sums<V, moment_count(D)>& sums) SUBMOMENTS_INLINE_LAMBDA {
-                t.add_degree<0>(block, sums);
-                gauss_block<m, D, chunk_frame<support>::y_start>(block, rule, sums.moment);
-            },
-            r);
+        if constexpr (D >= 2) call_runtime_job<table_degree<2>, Level>(table, frame, count, r);
+        if constexpr (D >= 3) call_runtime_job<table_degree<3>, Level>(table, frame, count, r);
     }
 };
 
