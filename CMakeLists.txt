@@ -27,6 +27,8 @@ option(SUBMOMENTS_BUILD_TESTS "Build the test suite (needs Catch2 2, GMP, Eigen)
 option(SUBMOMENTS_BUILD_GENERATOR "Build and install submoments-generate when GMP is found" ON)
 option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_COMPILED "Build and install the compiled kernels, submoments::compiled"
+  ${SUBMOMENTS_TOP_LEVEL})
 option(SUBMOMENTS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(SUBMOMENTS_SANITIZE)
@@ -43,6 +45,17 @@ target_compile_features(submoments INTERFACE cxx_std_17)
 target_include_directories(submoments INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# The compiled mode: the kernels of the built-in and run-time schemes compiled once, into a
+# static library whose users then declare instead of instantiating them (detail/compiled.hpp).
+if(SUBMOMENTS_BUILD_COMPILED)
+  add_library(submoments_compiled STATIC src/kernels_baseline.cpp src/kernels_avx2.cpp src/kernels_avx512.cpp)
+  add_library(submoments::compiled ALIAS submoments_compiled)
+  set_target_properties(submoments_compiled PROPERTIES EXPORT_NAME compiled OUTPUT_NAME submoments
+    POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(submoments_compiled PUBLIC submoments)
+  target_compile_definitions(submoments_compiled INTERFACE SUBMOMENTS_COMPILED)
+endif()
 
 include(cmake/install.cmake)
 include(cmake/submoments-add-scheme.cmake)

@@ -12,7 +12,7 @@ add_executable(submoments-bench
   submoments_mass.cpp
   submoments_custom.cpp
   exact.cpp)
-target_link_libraries(submoments-bench PRIVATE submoments::rational benchmark::benchmark_main)
+target_link_libraries(submoments-bench PRIVATE submoments::rational submoments::compiled benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)
 
 # CI only checks that the program still builds and runs (tiny size, one repetition);

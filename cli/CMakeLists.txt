@@ -11,11 +11,12 @@ add_library(submoments_cli_core STATIC number.cpp points.cpp option_values.cpp o
 target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the trace solves its tensions on every core
 target_link_libraries(submoments_cli_core PUBLIC submoments::rational Threads::Threads)
+# With the kernels compiled once (submoments::compiled), the command's units compile in seconds.
+if(TARGET submoments::compiled)
+  target_link_libraries(submoments_cli_core PUBLIC submoments::compiled)
+endif()
 target_compile_features(submoments_cli_core PUBLIC cxx_std_17)
 target_compile_options(submoments_cli_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
-# Reading text dominates the command's time: one instruction set (the baseline) compiles the
-# kernels of all seven schemes three times faster. PUBLIC, so every user of it agrees (ODR).
-target_compile_definitions(submoments_cli_core PUBLIC SUBMOMENTS_NO_DISPATCH)
 
 add_executable(submoments-cli main.cpp)
 set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)

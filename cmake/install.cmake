@@ -1,9 +1,10 @@
 # Installation and the CMake package:
-#   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen generator])
+#   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen generator compiled])
 # gives submoments::submoments (headers, standard library only), the function
 # submoments_add_scheme and, when asked for, submoments::rational (adds GMP's gmpxx and gmp),
-# submoments::eigen (adds Eigen3::Eigen) and submoments::generate (the generator, installed
-# when it was built; generator/CMakeLists.txt installs it).
+# submoments::eigen (adds Eigen3::Eigen), submoments::generate (the generator, installed
+# when it was built; generator/CMakeLists.txt installs it) and submoments::compiled (the
+# kernels compiled once, a static library).
 include(CMakePackageConfigHelpers)
 
 # The optional targets in the build tree too (tests, command line tool), where their
@@ -31,14 +32,25 @@ set(SUBMOMENTS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/submoments
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS submoments EXPORT submoments-targets)
 install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+if(TARGET submoments_compiled)
+  # Its own export set: only COMPONENTS compiled brings a library built for this machine.
+  install(TARGETS submoments_compiled EXPORT submoments-compiled-targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT submoments-compiled-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+endif()
 
 configure_package_config_file(cmake/submoments-config.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   INSTALL_DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
-# Headers, and a generator that only runs on the build machine: the same package serves every
-# target architecture.
+# Headers and a generator that only runs on the build machine serve every target architecture;
+# the compiled kernels only their own.
+if(TARGET submoments_compiled)
+  set(_submoments_arch)
+else()
+  set(_submoments_arch ARCH_INDEPENDENT)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
-  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ${_submoments_arch})
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake

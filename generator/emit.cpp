@@ -258,7 +258,15 @@ std::string registry_header(const std::vector<scheme_spec>& schemes) {
         << "/// Use it to reach the compile-time API from a run-time choice, e.g. with D = Tag::max_degree.\n"
         << "template <class F>\nconstexpr void for_each_scheme(F&& f) {\n";
     for (const auto& s : schemes) out << "    f(" << s.stem << "{});\n";
-    out << "}\n\n}  // namespace submoments\n";
+    out << "}\n\n}  // namespace submoments\n\n"
+        << "/// The same list for the preprocessor, X(tag, quadrature, max_degree) with quadrature 1 for the\n"
+        << "/// B-spline schemes (bspline_order != 0), else 0: the compiled mode declares each scheme's\n"
+        << "/// kernels with it (detail/compiled.hpp).\n"
+        << "#define SUBMOMENTS_BUILTIN_SCHEMES(X)";
+    for (const auto& s : schemes)
+        out << " \\\n    X(" << s.stem << ", " << (submoments::bspline_order(submoments::trimmed_mask(s.mask)) ? 1 : 0)
+            << ", " << s.max_degree << ")";
+    out << "\n";
     return out.str();
 }
 

@@ -1,5 +1,6 @@
 # The command is a tool of the source tree, not part of the installed package: a tree that
-# is only configured installs, and installs no executable.
+# is only configured (headers only: without the compiled kernels, which would need a build)
+# installs, and installs no executable.
 # cmake -DSOURCE=... -DWORK=... -DGENERATOR=... -DCXX_COMPILER=... [-DMAKE_PROGRAM=...] -P check_install.cmake
 file(REMOVE_RECURSE ${WORK})
 set(_options -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
@@ -9,7 +10,7 @@ endif()
 execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENERATOR} ${_options}
           -DSUBMOMENTS_BUILD_TESTS=OFF -DSUBMOMENTS_BUILD_GENERATOR=OFF -DSUBMOMENTS_BUILD_BENCH=OFF
-          -DSUBMOMENTS_BUILD_CLI=ON
+          -DSUBMOMENTS_BUILD_CLI=ON -DSUBMOMENTS_BUILD_COMPILED=OFF
   RESULT_VARIABLE _configured OUTPUT_QUIET)
 if(NOT _configured EQUAL 0)
   message(FATAL_ERROR "configuring failed")

@@ -25,7 +25,12 @@ add_executable(submoments_library_tests ${_library_tests})
 # custom.cpp runs the exact solver (six-point in seconds when optimised, minutes when not): keep
 # it optimised in every build type, as the generator is.
 set_source_files_properties(custom.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The kernels compiled once (submoments::compiled) where they are built: each test unit then
+# compiles in seconds. The package tests cover the headers alone.
 target_link_libraries(submoments_library_tests PRIVATE submoments::submoments submoments_test_main)
+if(TARGET submoments::compiled)
+  target_link_libraries(submoments_library_tests PRIVATE submoments::compiled)
+endif()
 if(TARGET submoments::rational)
   target_link_libraries(submoments_library_tests PRIVATE submoments::rational)
   target_compile_definitions(submoments_library_tests PRIVATE SUBMOMENTS_TEST_RATIONAL=1)
@@ -67,6 +72,9 @@ if(TARGET submoments::rational)
 endif()
 if(TARGET submoments::rational AND TARGET submoments::eigen)
   list(APPEND _consumers components)
+endif()
+if(TARGET submoments::compiled)
+  list(APPEND _consumers compiled)
 endif()
 if(TARGET submoments::generate)
   # schemes_subdirectory takes the sources with add_subdirectory instead of the prefix.

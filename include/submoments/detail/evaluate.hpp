@@ -16,6 +16,10 @@
 #include "points.hpp"
 #include "shift.hpp"
 
+#if defined(SUBMOMENTS_COMPILED)
+#include "compiled.hpp"  // the kernels are in the library submoments::compiled
+#endif
+
 namespace submoments::detail {
 
 /// Raw moments about a reference point r near the curve, in the arithmetic type C.

@@ -33,3 +33,15 @@ constexpr void for_each_scheme(F&& f) {
 }
 
 }  // namespace submoments
+
+/// The same list for the preprocessor, X(tag, quadrature, max_degree) with quadrature 1 for the
+/// B-spline schemes (bspline_order != 0), else 0: the compiled mode declares each scheme's
+/// kernels with it (detail/compiled.hpp).
+#define SUBMOMENTS_BUILTIN_SCHEMES(X) \
+    X(linear, 1, 3) \
+    X(chaikin, 1, 3) \
+    X(cubic_bspline, 1, 3) \
+    X(dual_three_point, 0, 3) \
+    X(four_point, 0, 3) \
+    X(dual_c2_four_point, 0, 3) \
+    X(six_point, 0, 2)

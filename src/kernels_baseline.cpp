@@ -1,0 +1,4 @@
+// The compiled mode's chunk kernels for the baseline instruction set (detail/compiled.hpp).
+#define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION template
+#define SUBMOMENTS_DETAIL_KERNEL_ISA baseline
+#include <submoments/detail/compiled.hpp>
