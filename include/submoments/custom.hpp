@@ -26,6 +26,7 @@
 #include "detail/nearest_double.hpp"
 #include "detail/runtime_kernel.hpp"
 #include "extrusion.hpp"
+#include "gradient.hpp"
 #include "rational.hpp"
 #include "shape_moments.hpp"
 #include "solver/mask.hpp"
@@ -64,6 +65,9 @@ public:
         return {support(), max_degree_ + 2, term_begin_.data(), term_offsets_.data(), numbers_.data(),
                 term_numerator_.data(), degree_denominator_.data()};
     }
+    /// The coefficient of each term of the global form, the double nearest to the exact one, in
+    /// the order of exact_form() (for moment_gradient).
+    const std::vector<double>& term_coefficients() const { return term_coefficients_; }
     /// The mask as integers over a common denominator, for subdivide.
     const std::vector<std::int64_t>& mask_numerators() const { return mask_numerators_; }
     std::int64_t mask_denominator() const { return mask_denominator_; }
@@ -82,6 +86,7 @@ private:
     std::vector<mpz_class> numbers_;  // the terms' numerators, then the degrees' denominators
     std::vector<std::uint32_t> term_numerator_;
     std::vector<std::uint32_t> degree_denominator_;
+    std::vector<double> term_coefficients_;
     std::vector<std::int64_t> mask_numerators_;
     std::int64_t mask_denominator_ = 1;
 };
@@ -126,10 +131,9 @@ inline custom_scheme solve_scheme(const std::vector<mpq_class>& mask, int max_de
         s.degree_denominator_.push_back(static_cast<std::uint32_t>(s.numbers_.size()));
         s.numbers_.push_back(d);
     }
-    std::vector<double> coefficients;
-    for (std::size_t k = 0; k < t.term_count(); ++k) coefficients.push_back(detail::nearest_double(t.coefficient(k)));
+    for (std::size_t k = 0; k < t.term_count(); ++k) s.term_coefficients_.push_back(detail::nearest_double(t.coefficient(k)));
     s.table_ = detail::runtime_table::from_layout(t.support, t.max_degree, t.term_begin.data(), t.term_offsets.data(),
-                                                 t.width(), coefficients.data());
+                                                 t.width(), s.term_coefficients_.data());
     s.table_.bspline_order = s.bspline_order_;
     mpz_class common = 1;
     for (const auto& a : s.mask_) mpz_lcm(common.get_mpz_t(), common.get_mpz_t(), a.get_den().get_mpz_t());
@@ -152,6 +156,17 @@ struct custom_source {
     }
     std::size_t area_terms() const { return scheme.double_table().area_terms; }
     exact_form_view exact_form() const { return scheme.exact_form(); }
+};
+
+/// The global form of a custom_scheme term by term, for moment_gradient.
+struct custom_terms {
+    exact_form_view form;
+    const double* coefficients;
+
+    std::size_t begin(int mu) const { return form.term_begin[mu]; }
+    const std::uint8_t* offsets(std::size_t t) const { return form.offsets(t); }
+    double coefficient(std::size_t t) const { return coefficients[t]; }
+    const exact_form_view& exact_form() const { return form; }
 };
 
 /// The local moments of `points` under `s` through degree D; status no_table when `s` holds
@@ -207,6 +222,15 @@ auto mass_properties(const custom_scheme& s, const Points& points, const detail:
     using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::mass_data_from<T>(detail::custom_local<2>(s, points), C(density));
+}
+
+/// moment_gradient<Scheme, D>(points) for a scheme solved at run time (no_table as for moments).
+template <int D, class Points, class = detail::enable_if_range<Points>>
+auto moment_gradient(const custom_scheme& s, const Points& points) {
+    static_assert(D >= 0 && D <= detail::runtime_max_degree, "submoments: run-time schemes have degrees 0 to 3");
+    using T = detail::coordinate_t<Points>;
+    if (!s || D > s.max_degree()) return moment_gradients<T, D>(status::no_table);
+    return detail::gradients_with<T, D>(detail::custom_terms{s.exact_form(), s.term_coefficients().data()}, points);
 }
 
 /// subdivide<Scheme>(points) for a scheme solved at run time; empty when `s` holds no scheme.

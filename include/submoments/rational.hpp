@@ -43,6 +43,13 @@ struct evaluator<mpq_class, void> {
         return r;
     }
 
+    /// The exact derivatives of the moments in the control points (gradient.hpp), 2
+    /// moment_count(D) per point into `grad`.
+    template <int D, class Form, class Access>
+    static void gradients(const Form& form, const Access& points, std::vector<mpq_class>& grad) {
+        exact_gradients<D>(form, points, grad);
+    }
+
     static bool finite(const mpq_class&) { return true; }
     static bool narrow(const mpq_class& v, mpq_class& out) {
         out = v;

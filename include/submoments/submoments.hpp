@@ -14,6 +14,7 @@
 #include "central_moments.hpp"
 #include "centroid.hpp"
 #include "extrusion.hpp"
+#include "gradient.hpp"
 #include "mass_properties.hpp"
 #include "moments.hpp"
 #include "schemes.hpp"

@@ -13,7 +13,8 @@ set(_library_tests
   shape_moments.cpp
   extrusion.cpp
   subdivide.cpp
-  holes.cpp)
+  holes.cpp
+  gradient.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
 endif()

@@ -56,6 +56,33 @@ struct tag_source {
     const exact_form_view& exact_form() const { return exact_view_of<Scheme>(); }
 };
 
+/// The reference point of n >= 1 floating-point points: the mean of at most 64 control points
+/// at equal strides (all of them for n <= 64), in the arithmetic `compute`. Coordinates relative
+/// to it are small, so translation costs no precision, and it is near the centroid, so the
+/// central moments lose little to cancellation. A sample, not all points: the contraction's copy
+/// is then the only pass over the input, and it checks every shifted coordinate for NaN and
+/// infinity. The first point when the mean is not finite (a non-finite point, or ones near
+/// overflow).
+template <class compute, class Access>
+std::array<compute, 2> reference_point(const Access& points) {
+    const std::size_t n = points.size();
+    const compute x0 = points.x(0);
+    const compute y0 = points.y(0);
+    const std::size_t samples = n < 64 ? n : 64;
+    compute sx[4] = {};  // four partial sums in a fixed order: no single chain of additions
+    compute sy[4] = {};
+    for (std::size_t k = 0; k < samples; ++k) {
+        // k n / 64 without a division (no overflow: n < 2^57 points fit in memory)
+        const std::size_t i = n < 64 ? k : (k * n) >> 6;
+        sx[k % 4] += compute(points.x(i)) - x0;
+        sy[k % 4] += compute(points.y(i)) - y0;
+    }
+    const compute rx = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(samples);
+    const compute ry = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(samples);
+    if (!std::isfinite(rx) || !std::isfinite(ry)) return {x0, y0};
+    return {rx, ry};
+}
+
 /// How coordinates of type T are evaluated; the primary template rejects T.
 template <class T, class = void>
 struct evaluator {
@@ -78,28 +105,9 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             r.state = status::no_points;
             return r;
         }
-        // The reference point: the mean of at most 64 control points at equal strides (all of
-        // them for n <= 64). Coordinates relative to it are small, so translation costs no
-        // precision, and it is near the centroid, so the central moments lose little to
-        // cancellation. A sample, not all points: the contraction's copy is then the only pass
-        // over the input, and it checks every shifted coordinate for NaN and infinity.
-        const compute x0 = points.x(0);
-        const compute y0 = points.y(0);
-        const std::size_t samples = n < 64 ? n : 64;
-        compute sx[4] = {};  // four partial sums in a fixed order: no single chain of additions
-        compute sy[4] = {};
-        for (std::size_t k = 0; k < samples; ++k) {
-            // k n / 64 without a division (no overflow: n < 2^57 points fit in memory)
-            const std::size_t i = n < 64 ? k : (k * n) >> 6;
-            sx[k % 4] += compute(points.x(i)) - x0;
-            sy[k % 4] += compute(points.y(i)) - y0;
-        }
-        compute rx = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(samples);
-        compute ry = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(samples);
-        if (!std::isfinite(rx) || !std::isfinite(ry)) {  // a non-finite point, or ones near overflow
-            rx = x0;
-            ry = y0;
-        }
+        const auto reference = reference_point<compute>(points);
+        const compute rx = reference[0];
+        const compute ry = reference[1];
         r.ref_x = rx;
         r.ref_y = ry;
         const auto shifted = [&](std::size_t i) SUBMOMENTS_INLINE_LAMBDA {

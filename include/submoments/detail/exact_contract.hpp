@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "form_gradient.hpp"
 #include "moment_index.hpp"
 
 namespace submoments::detail {
@@ -45,6 +46,7 @@ struct exact_form_view {
     const std::uint32_t* term_numerator = nullptr;
     const std::uint32_t* degree_denominator = nullptr;
 
+    std::size_t begin(int mu) const { return term_begin[mu]; }
     const std::uint8_t* offsets(std::size_t t) const { return term_offsets + t * static_cast<std::size_t>(width); }
     const mpz_class& numerator(std::size_t t) const { return numbers[term_numerator[t]]; }
     const mpz_class& denominator(int d) const { return numbers[degree_denominator[d]]; }
@@ -212,6 +214,67 @@ void contract_exact(const exact_form_view& form, const Access& points, std::size
     }
     for (int mu = 0; mu < count; ++mu) out[mu] = facets[static_cast<std::size_t>(mu)];
     divide_by_table_denominators<D>(form, out);
+}
+
+/// The exact gradients of n >= 1 mpq_class points into grad (2 moment_count(D) per point). As
+/// contract_exact does, with coordinates over common denominators (x = X / lx, y = Y / ly) every
+/// product is an integer, summed without any gcd and divided once at the end; when those
+/// denominators would be huge (many distinct primes), in rationals throughout instead.
+template <int D, class Form, class Access, class Q>
+void exact_gradients(const Form& form, const Access& points, std::vector<Q>& grad) {
+    constexpr int count = moment_count(D);
+    const std::size_t n = points.size();
+    using Z = std::decay_t<decltype(form.numerator(0))>;
+    Z lx = 1;
+    Z ly = 1;
+    std::size_t largest = 1;
+    bool common = true;
+    for (std::size_t i = 0; i < n && common; ++i) {
+        largest = std::max({largest, bit_size(points.x(i).get_den()), bit_size(points.y(i).get_den())});
+        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+        common = std::max(bit_size(lx), bit_size(ly)) <= 4 * largest + 64;
+    }
+    if (!common) {
+        add_gradients<D, Q>(
+            form, [&](std::size_t t, int d) { return exact_coefficient<Q>(form, t, d); }, n,
+            [&](std::size_t i) { return Q(points.x(i)); }, [&](std::size_t i) { return Q(points.y(i)); }, grad.data());
+        return;
+    }
+    std::vector<Z> xs(n);
+    std::vector<Z> ys(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+        xs[i] *= points.x(i).get_num();
+        mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+        ys[i] *= points.y(i).get_num();
+    }
+    std::vector<Z> sums(n * 2 * count, Z(0));
+    add_gradients<D, Z>(
+        form, [&](std::size_t t, int) -> const Z& { return form.numerator(t); }, n,
+        [&](std::size_t i) -> const Z& { return xs[i]; }, [&](std::size_t i) -> const Z& { return ys[i]; },
+        sums.data());
+    // A derivative in x of a moment with p+1 x and q+1 y factors keeps p x and q+1 y factors.
+    Z power;
+    for (int d = 0, mu = 0; d <= D; ++d) {
+        for (int q = 0; q <= d; ++q, ++mu) {
+            const int p = d - q;
+            for (int axis = 0; axis < 2; ++axis) {
+                Z scale = form.denominator(d);
+                mpz_pow_ui(power.get_mpz_t(), lx.get_mpz_t(), static_cast<unsigned long>(axis == 0 ? p : p + 1));
+                scale *= power;
+                mpz_pow_ui(power.get_mpz_t(), ly.get_mpz_t(), static_cast<unsigned long>(axis == 0 ? q + 1 : q));
+                scale *= power;
+                for (std::size_t k = 0; k < n; ++k) {
+                    const std::size_t slot = k * 2 * count + static_cast<std::size_t>(axis * count + mu);
+                    Q& g = grad[slot];
+                    g.get_num() = sums[slot];
+                    g.get_den() = scale;
+                    g.canonicalize();
+                }
+            }
+        }
+    }
 }
 
 }  // namespace submoments::detail

@@ -1,0 +1,211 @@
+#pragma once
+/// @file
+/// The gradients of the raw moments with respect to the control points: for every control
+/// point k, dM_{p,q}/dx_k and dM_{p,q}/dy_k, p + q <= D. A moment of degree d is a (d+2)-linear
+/// form in the control points, so its derivative in one coordinate is the form with that factor
+/// taken out: no finite differences, exact with mpq_class.
+///
+///     auto g = submoments::moment_gradient<submoments::four_point, 1>(points);
+///     if (g) { double d_area_d_x3 = g[3].x(0, 0); }
+///
+/// The tool for editing a curve while its moments stay put (preserve.hpp) and for optimising
+/// shapes. The evaluation is scalar, term by term (not the vector kernels of moments()): its
+/// cost is about (d + 2) times the terms of the form per control point.
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "detail/evaluate.hpp"
+#include "detail/form_gradient.hpp"
+#include "detail/moment_index.hpp"
+#include "detail/points.hpp"
+#include "detail/shift.hpp"
+#include "schemes.hpp"
+#include "status.hpp"
+
+namespace submoments {
+
+/// The derivatives of the moments M_{p,q}, p + q <= D, in the two coordinates of one control
+/// point. (Moments are signed with the winding, as moments() gives them.)
+template <class T, int D>
+struct point_gradient {
+    T dx[detail::moment_count(D)] = {};  ///< dM_{p,q}/dx_k at moment_index(p, q)
+    T dy[detail::moment_count(D)] = {};  ///< dM_{p,q}/dy_k
+
+    /// dM_{p,q}/dx_k; requires 0 <= p, 0 <= q, p + q <= D (assert; otherwise 0).
+    T x(int p, int q) const { return in_range(p, q) ? dx[detail::moment_index(p, q)] : T(0); }
+    /// dM_{p,q}/dy_k; the same requirements.
+    T y(int p, int q) const { return in_range(p, q) ? dy[detail::moment_index(p, q)] : T(0); }
+
+private:
+    static bool in_range(int p, int q) {
+        assert(p >= 0 && q >= 0 && p + q <= D);
+        return p >= 0 && q >= 0 && p + q <= D;
+    }
+};
+
+/// The gradients of every control point, as moment_gradient returns them: g[k] for the k-th
+/// point (over all curves in order, for a range of curves), and the status of the evaluation.
+template <class T, int D>
+class moment_gradients {
+public:
+    explicit moment_gradients(submoments::status s) : status_(s) {}
+    explicit moment_gradients(std::vector<point_gradient<T, D>> points) : points_(std::move(points)) {}
+
+    /// True when the status is ok.
+    explicit operator bool() const { return status_ == status::ok; }
+    submoments::status status() const { return status_; }
+    /// The number of control points (0 unless ok).
+    std::size_t size() const { return points_.size(); }
+    const point_gradient<T, D>& operator[](std::size_t k) const { return points_[k]; }
+    const point_gradient<T, D>* begin() const { return points_.data(); }
+    const point_gradient<T, D>* end() const { return points_.data() + points_.size(); }
+
+private:
+    std::vector<point_gradient<T, D>> points_;
+    submoments::status status_ = status::ok;
+};
+
+namespace detail {
+
+/// A generated tag's global form, term by term.
+template <class Scheme>
+struct tag_terms {
+    std::size_t begin(int mu) const { return Scheme::term_begin[mu]; }
+    const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets[t]; }
+    double coefficient(std::size_t t) const { return Scheme::term_coefficients[t]; }
+    const exact_form_view& exact_form() const { return exact_view_of<Scheme>(); }
+};
+
+/// The arithmetic of the gradients: double for float, else T itself.
+template <class T>
+using gradient_compute = typename evaluator<T>::compute;
+
+/// The gradients of one curve (`access`, n >= 1 points) into out[0 .. n): about a reference point
+/// near the curve for floating point (then shifted back, exactly as the moments are), directly
+/// for exact arithmetic. Scratch: 2 moment_count(D) n values of the compute type.
+template <class T, int D, class Terms, class Access>
+status curve_gradients(const Terms& terms, const Access& access, point_gradient<T, D>* out,
+                       std::vector<gradient_compute<T>>& scratch) {
+    using C = gradient_compute<T>;
+    constexpr int count = moment_count(D);
+    const std::size_t n = access.size();
+    scratch.assign(n * 2 * count, C(0));
+    C rx = 0;
+    C ry = 0;
+    if constexpr (std::is_floating_point_v<T>) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(access.x(i)) || !std::isfinite(access.y(i))) return status::non_finite_input;
+        const std::array<C, 2> r = reference_point<C>(access);
+        rx = r[0];
+        ry = r[1];
+        add_gradients<D, C>(
+            terms, [&](std::size_t t, int) { return C(terms.coefficient(t)); }, n,
+            [&](std::size_t i) { return C(access.x(i)) - rx; }, [&](std::size_t i) { return C(access.y(i)) - ry; },
+            scratch.data());
+    } else {
+        evaluator<T>::template gradients<D>(terms.exact_form(), access, scratch);  // rational.hpp
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        for (int axis = 0; axis < 2; ++axis) {
+            const C* local = &scratch[k * 2 * count + static_cast<std::size_t>(axis * count)];
+            T* into = axis == 0 ? out[k].dx : out[k].dy;
+            if constexpr (std::is_floating_point_v<T>) {
+                // The derivative of M_{p,q} = sum C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}, r fixed.
+                C about_reference[count];
+                C moved[count];
+                for (int mu = 0; mu < count; ++mu) about_reference[mu] = local[mu];
+                shift_moments<D>(about_reference, rx, ry, moved);
+                for (int mu = 0; mu < count; ++mu)
+                    if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
+                        return status::non_finite_input;
+            } else {
+                for (int mu = 0; mu < count; ++mu) into[mu] = local[mu];
+            }
+        }
+    }
+    return status::ok;
+}
+
+/// The gradients of a point range or of a range of curves (points numbered over all curves in
+/// order) into out[0 .. total points).
+template <class T, int D, class Terms, class Points>
+status gradients_into(const Terms& terms, const Points& points, point_gradient<T, D>* out,
+                      std::vector<gradient_compute<T>>& scratch) {
+    check_point_range<Points>();
+    check_coordinate<T>();
+    if constexpr (is_curve_range<Points>) {
+        using curve = typename range_element<Points>::type;
+        const curve* curves = std::data(points);
+        std::size_t first = 0;
+        for (std::size_t c = 0; c < std::size(points); ++c) {
+            const point_access<curve> access(curves[c]);
+            if (access.size() == 0) continue;
+            const status s = curve_gradients<T, D>(terms, access, out + first, scratch);
+            if (s != status::ok) return s;
+            first += access.size();
+        }
+        return first == 0 ? status::no_points : status::ok;
+    } else {
+        const point_access<Points> access(points);
+        if (access.size() == 0) return status::no_points;
+        return curve_gradients<T, D>(terms, access, out, scratch);
+    }
+}
+
+/// The number of control points of a point range or of a range of curves.
+template <class Points>
+std::size_t total_points(const Points& points) {
+    if constexpr (is_curve_range<Points>) {
+        using curve = typename range_element<Points>::type;
+        std::size_t total = 0;
+        for (std::size_t c = 0; c < std::size(points); ++c) total += point_access<curve>(std::data(points)[c]).size();
+        return total;
+    } else {
+        return point_access<Points>(points).size();
+    }
+}
+
+template <class T, int D, class Terms, class Points>
+moment_gradients<T, D> gradients_with(const Terms& terms, const Points& points) {
+    std::vector<point_gradient<T, D>> g(total_points(points));
+    std::vector<gradient_compute<T>> scratch;
+    const status s = gradients_into<T, D>(terms, points, g.data(), scratch);
+    if (s != status::ok) return moment_gradients<T, D>(s);
+    return moment_gradients<T, D>(std::move(g));
+}
+
+}  // namespace detail
+
+/// The gradients of the raw moments M_{p,q}, p + q <= D, of the `Scheme` curve with control
+/// points `points` (the ranges moments() takes, one curve or a range of curves): g[k].x(p, q) =
+/// dM_{p,q}/dx_k, g[k].y(p, q) = dM_{p,q}/dy_k. Status as moments(): no_points for no points,
+/// non_finite_input for a coordinate that is NaN or infinite or a derivative that overflows T.
+/// float, double, long double (computed in double, or long double, about a reference point
+/// near the curve), and mpq_class (exact; include rational.hpp). Allocates the result.
+template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
+auto moment_gradient(const Points& points) {
+    detail::check_degree<Scheme, D>();
+    using T = detail::coordinate_t<Points>;
+    return detail::gradients_with<T, D>(detail::tag_terms<Scheme>{}, points);
+}
+
+/// The same into a caller's buffer `out` of one point_gradient per control point (over all
+/// curves), for float, double and long double points without allocating: `scratch` (reused
+/// from call to call) holds 2 moment_count(D) values per point of the largest curve once it has
+/// grown. Returns the status; `out` is meaningful only when it is ok.
+template <class Scheme, int D, class Points, class T = detail::coordinate_t<Points>,
+          class = detail::enable_if_range<Points>>
+status moment_gradient(const Points& points, point_gradient<T, D>* out,
+                       std::vector<detail::gradient_compute<T>>& scratch) {
+    detail::check_degree<Scheme, D>();
+    return detail::gradients_into<T, D>(detail::tag_terms<Scheme>{}, points, out, scratch);
+}
+
+}  // namespace submoments
