@@ -14,7 +14,8 @@ set(_library_tests
   extrusion.cpp
   subdivide.cpp
   holes.cpp
-  gradient.cpp)
+  gradient.cpp
+  preserve.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
 endif()

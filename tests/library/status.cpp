@@ -13,7 +13,8 @@ using submoments::status;
 
 TEST_CASE("status: describe gives a distinct sentence for every status") {
     const status all[] = {status::ok,        status::no_points, status::non_finite_input,
-                          status::zero_area, status::no_table,  status::empty_extent};
+                          status::zero_area, status::no_table,  status::empty_extent, status::unreachable,
+                          status::not_converged};
     for (status a : all) {
         CHECK(std::strlen(submoments::describe(a)) > 1);
         for (status b : all) {
