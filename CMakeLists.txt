@@ -29,6 +29,7 @@ option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOME
 option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_COMPILED "Build and install the compiled kernels, submoments::compiled"
   ${SUBMOMENTS_TOP_LEVEL})
+option(SUBMOMENTS_FUZZ "Build the fuzz targets (Clang, libFuzzer) and their bounded runs as tests" OFF)
 option(SUBMOMENTS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(SUBMOMENTS_SANITIZE)
@@ -73,6 +74,10 @@ endif()
 if(SUBMOMENTS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SUBMOMENTS_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(SUBMOMENTS_BUILD_BENCH)
   add_subdirectory(bench)

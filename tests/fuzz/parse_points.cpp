@@ -1,0 +1,25 @@
+// Fuzz target: the command's reader of control points, on any bytes. Invariants: no crash or
+// undefined behaviour (ASan, UBSan); a successful parse has points, one line number each, in
+// increasing order; a failure has a one-line message.
+#include "points.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    submoments_cli::point_list list;
+    std::string error;
+    if (submoments_cli::parse_points(text, list, error)) {
+        if (list.points.empty() || list.points.size() != list.lines.size()) std::abort();
+        for (std::size_t i = 1; i < list.lines.size(); ++i)
+            if (list.lines[i] <= list.lines[i - 1]) std::abort();
+        for (const auto& p : list.points) (void)submoments_cli::to_double(p[0]), (void)submoments_cli::to_double(p[1]);
+    } else if (error.empty() || error.find('\n') != std::string::npos) {
+        std::abort();
+    }
+    return 0;
+}
