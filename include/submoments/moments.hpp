@@ -21,6 +21,8 @@ class moment_set;
 namespace detail {
 template <class T, int D, class C>
 result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local);
+template <class T, int D>
+moment_set<T, D> moment_set_of(const T* values);
 }  // namespace detail
 
 /// All raw moments M_{p,q} with p + q <= D of one curve, as returned (inside a result) by
@@ -52,6 +54,8 @@ public:
 private:
     template <class U, int E, class C>
     friend result<moment_set<U, E>> detail::make_moment_set(const detail::local_moments<C, E>& local);
+    template <class U, int E>
+    friend moment_set<U, E> detail::moment_set_of(const U* values);
 
     T values_[detail::moment_count(D)] = {};
 };
@@ -72,6 +76,14 @@ result<moment_set<T, D>> make_moment_set(const local_moments<C, D>& local) {
         }
     }
     return R(std::move(r));
+}
+
+/// A moment_set holding values[0 .. moment_count(D)) (in the order of moment_index), for design.hpp.
+template <class T, int D>
+moment_set<T, D> moment_set_of(const T* values) {
+    moment_set<T, D> r;
+    for (int mu = 0; mu < moment_count(D); ++mu) r.values_[mu] = values[mu];
+    return r;
 }
 
 }  // namespace detail

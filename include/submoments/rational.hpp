@@ -50,6 +50,15 @@ struct evaluator<mpq_class, void> {
         exact_gradients<D>(form, points, grad);
     }
 
+    /// root = sqrt(v) when v >= 0 is the square of a rational (design.hpp); else false.
+    static bool exact_square_root(const mpq_class& v, mpq_class& root) {
+        if (sgn(v) < 0 || !mpz_perfect_square_p(v.get_num_mpz_t()) || !mpz_perfect_square_p(v.get_den_mpz_t()))
+            return false;
+        mpz_sqrt(root.get_num_mpz_t(), v.get_num_mpz_t());
+        mpz_sqrt(root.get_den_mpz_t(), v.get_den_mpz_t());
+        return true;
+    }
+
     static bool finite(const mpq_class&) { return true; }
     static bool narrow(const mpq_class& v, mpq_class& out) {
         out = v;

@@ -31,8 +31,10 @@ enum class status {
     /// extruded_mass_properties: the extent [z0, z1] holds no volume (z1 <= z0). A reversed
     /// extent is not taken for its reversal: it is more likely a mistake than a wish.
     empty_extent,
-    /// preserve_moments: the free control points cannot change the kept moments independently
-    /// (every point pinned, a pinned index or a weight that is invalid, or a degenerate curve).
+    /// The target cannot be reached. preserve_moments: the free control points cannot change
+    /// the kept moments independently (every point pinned, a pinned index or a weight that is
+    /// invalid, or a degenerate curve). scaled_to_area: the target area has the other sign or is
+    /// zero, or (mpq_class) the scale it needs is irrational.
     unreachable,
     /// preserve_moments: the iterations stopped short of the tolerance; the kept moments are
     /// too far from the reference's to be reached by moving these points a little.
@@ -48,7 +50,7 @@ constexpr const char* describe(status s) {
         case status::zero_area: return "the curve encloses zero area, so it has no centroid";
         case status::no_table: return "the scheme has no table for this degree (it failed to solve, or was solved to a lower degree)";
         case status::empty_extent: return "the extrusion extent is empty: z1 must exceed z0";
-        case status::unreachable: return "the free control points cannot change the kept moments (all pinned, an invalid pin or weight, or a degenerate curve)";
+        case status::unreachable: return "the target cannot be reached: the free control points cannot change the kept moments (all pinned, an invalid pin or weight, a degenerate curve), or no scale of the right kind gives the area";
         case status::not_converged: return "the kept moments could not be reached by small moves of the free control points";
     }
     return "unknown status";

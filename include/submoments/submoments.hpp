@@ -15,6 +15,7 @@
 #include "centroid.hpp"
 #include "extrusion.hpp"
 #include "gradient.hpp"
+#include "design.hpp"
 #include "preserve.hpp"
 #include "mass_properties.hpp"
 #include "moments.hpp"

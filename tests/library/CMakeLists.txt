@@ -15,7 +15,8 @@ set(_library_tests
   subdivide.cpp
   holes.cpp
   gradient.cpp
-  preserve.cpp)
+  preserve.cpp
+  design.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
 endif()

@@ -147,11 +147,11 @@ struct runtime_table {
             // Two accumulators: each group's multiply-add waits for the one two groups back.
             std::uint32_t g = moment_groups[mu];
             const std::uint32_t end = moment_groups[mu + 1];
-            // Two copies of add_group, not three (no separate tail): each unrolls 16 runs.
-            for (; g < end; g += 2) {
+            for (; g + 2 <= end; g += 2) {
                 add_group(groups[g], acc[0], acc_magnitude[0]);
-                if (g + 1 < end) add_group(groups[g + 1], acc[1], acc_magnitude[1]);
+                add_group(groups[g + 1], acc[1], acc_magnitude[1]);
             }
+            if (g < end) add_group(groups[g], acc[0], acc_magnitude[0]);
             sums.moment[mu] += acc[0] + acc[1];
             if constexpr (d == 0) sums.area_magnitude += acc_magnitude[0] + acc_magnitude[1];
         }

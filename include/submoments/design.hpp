@@ -1,0 +1,154 @@
+#pragma once
+/// @file
+/// Designing curves with prescribed moments (the paper's first application). Subdivision
+/// commutes with affine maps, so the limit curve of the mapped control points is the mapped limit
+/// curve, and the moments of the image follow from the moments alone:
+///
+///     auto m2 = submoments::affine_moments(*submoments::moments<S, 2>(p), f);  // exact with mpq_class
+///     auto q = submoments::translated_to_centroid<S>(p, {3, 4});              // centroid exactly (3, 4)
+///     auto r = submoments::scaled_to_area<S>(p, 10);                          // area 10, same centroid
+///
+/// Reachable by an affine map: any centroid, any area of the same sign, and second moments with
+/// the same det(mu) / area^4 (an affine map keeps it); preserve_moments (preserve.hpp) reaches
+/// moments by moving points instead.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+#include <vector>
+
+#include "centroid.hpp"
+#include "detail/moment_index.hpp"
+#include "detail/points.hpp"
+#include "moments.hpp"
+#include "status.hpp"
+
+namespace submoments {
+
+/// The affine map p -> a p + b (a row-major: x' = a[0][0] x + a[0][1] y + b[0]).
+template <class T>
+struct affine_map {
+    std::array<std::array<T, 2>, 2> a{{{T(1), T(0)}, {T(0), T(1)}}};
+    std::array<T, 2> b{{T(0), T(0)}};
+
+    std::array<T, 2> operator()(const T& x, const T& y) const {
+        return {a[0][0] * x + a[0][1] * y + b[0], a[1][0] * x + a[1][1] * y + b[1]};
+    }
+    T determinant() const { return a[0][0] * a[1][1] - a[0][1] * a[1][0]; }
+};
+
+/// The moments through degree D of the image of the region under f, from its moments m:
+///   M'_{p,q} = det(a) ∫ (a00 x + a01 y + b0)^p (a10 x + a11 y + b1)^q dx dy,
+/// a combination of the M_{i,j}, i + j <= p + q. Signed as moments() are: a map with det(a) < 0
+/// reverses the curve, and its moments change sign with it. Exact for mpq_class.
+template <class T, int D>
+moment_set<T, D> affine_moments(const moment_set<T, D>& m, const affine_map<T>& f) {
+    constexpr int count = detail::moment_count(D);
+    // Polynomials in x and y of degree <= D, coefficients at moment_index(i, j).
+    using polynomial = std::array<T, count>;
+    const auto times = [](const polynomial& u, const polynomial& v) {
+        polynomial w{};
+        for (int du = 0; du <= D; ++du)
+            for (int ju = 0; ju <= du; ++ju)
+                for (int dv = 0; du + dv <= D; ++dv)
+                    for (int jv = 0; jv <= dv; ++jv)
+                        w[detail::moment_index(du - ju + dv - jv, ju + jv)] +=
+                            u[detail::moment_index(du - ju, ju)] * v[detail::moment_index(dv - jv, jv)];
+        return w;
+    };
+    polynomial one{};
+    one[0] = T(1);
+    polynomial u{};  // a00 x + a01 y + b0
+    polynomial v{};
+    if constexpr (D >= 1) {
+        u = {f.b[0], f.a[0][0], f.a[0][1]};
+        v = {f.b[1], f.a[1][0], f.a[1][1]};
+    }
+    std::array<polynomial, D + 1> u_power{};
+    std::array<polynomial, D + 1> v_power{};
+    u_power[0] = one;
+    v_power[0] = one;
+    for (int k = 1; k <= D; ++k) {
+        u_power[k] = times(u_power[k - 1], u);
+        v_power[k] = times(v_power[k - 1], v);
+    }
+    const T det = f.determinant();
+    T values[count];
+    for (int d = 0; d <= D; ++d) {
+        for (int q = 0; q <= d; ++q) {
+            const polynomial w = times(u_power[d - q], v_power[q]);
+            T sum(0);
+            for (int e = 0; e <= d; ++e)
+                for (int j = 0; j <= e; ++j) sum += w[detail::moment_index(e - j, j)] * m(e - j, j);
+            values[detail::moment_index(d - q, q)] = det * sum;
+        }
+    }
+    return detail::moment_set_of<T, D>(values);
+}
+
+/// The control points f(p_k) of one curve: the control polygon of the image curve.
+template <class Points, class T = detail::coordinate_t<Points>, class = detail::enable_if_range<Points>>
+std::vector<std::array<T, 2>> transformed(const Points& points, const affine_map<T>& f) {
+    detail::check_point_range<Points>();
+    const detail::point_access<Points> p(points);
+    std::vector<std::array<T, 2>> out;
+    out.reserve(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) out.push_back(f(p.x(k), p.y(k)));
+    return out;
+}
+
+/// The curve moved so that its region's centroid is `target` (exactly, with mpq_class). Status
+/// as centroid(): no_points, non_finite_input, zero_area.
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
+auto translated_to_centroid(const Points& points, const std::array<detail::coordinate_t<Points>, 2>& target) {
+    using T = detail::coordinate_t<Points>;
+    using R = result<std::vector<std::array<T, 2>>>;
+    const auto c = centroid<Scheme>(points);
+    if (!c) return R(c.status());
+    affine_map<T> f;
+    f.b = {T(target[0] - (*c)[0]), T(target[1] - (*c)[1])};
+    return R(transformed(points, f));
+}
+
+namespace detail {
+
+/// sqrt(v) for v > 0: std::sqrt in floating point; for a rational, exactly when v is the square
+/// of a rational, else false.
+template <class T>
+bool square_root_of(const T& v, T& root) {
+    if constexpr (std::is_floating_point_v<T>) {
+        root = std::sqrt(v);
+        return std::isfinite(root);
+    } else {
+        return evaluator<T>::exact_square_root(v, root);  // rational.hpp
+    }
+}
+
+}  // namespace detail
+
+/// The curve scaled about its centroid by s = sqrt(target_area / area), so that its signed area
+/// is `target_area` and its centroid stays. Exact with mpq_class when target_area / area is the
+/// square of a rational (a rational scale); otherwise unreachable, since no rational uniform
+/// scale gives that area (scale one axis by target_area / area with transformed() instead).
+/// Status: as centroid(), and unreachable when target_area has the other sign than the area
+/// (an affine map of positive determinant keeps the orientation), or is zero.
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
+auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& target_area) {
+    using T = detail::coordinate_t<Points>;
+    using R = result<std::vector<std::array<T, 2>>>;
+    const auto m = moments<Scheme, 1>(points);
+    if (!m) return R(m.status());
+    const auto c = centroid<Scheme>(points);
+    if (!c) return R(c.status());
+    const T ratio = T(target_area / (*m)(0, 0));
+    if (!(ratio > 0)) return R(status::unreachable);
+    T s;
+    if (!detail::square_root_of(ratio, s)) return R(status::unreachable);
+    affine_map<T> f;
+    f.a = {{{s, T(0)}, {T(0), s}}};
+    f.b = {T((*c)[0] - s * (*c)[0]), T((*c)[1] - s * (*c)[1])};  // c stays put
+    return R(transformed(points, f));
+}
+
+}  // namespace submoments
