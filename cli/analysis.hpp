@@ -30,6 +30,20 @@ struct named_quantity {
     quantity value;
 };
 
+/// The prism region × [z0, z1] (--extrude), unit density: what 3D engines take.
+struct extrusion_report {
+    quantity mass;
+    std::array<quantity, 3> center;
+    std::array<std::array<quantity, 3>, 3> inertia;  ///< about the center, products negated
+    std::array<quantity, 3> principal_moments;        ///< the largest first
+};
+
+/// OpenCV's normalised central moments and Hu's invariants (--degree 3 and up).
+struct shape_report {
+    std::vector<named_quantity> normalized;  ///< nu20, nu11, nu02, nu30, nu21, nu12, nu03
+    std::array<quantity, 7> hu;
+};
+
 struct scheme_report {
     std::string scheme;                 ///< command-line name, or the --name of a mask
     std::string tension;                ///< "" when the scheme has none
@@ -45,6 +59,18 @@ struct scheme_report {
     std::vector<named_quantity> raw;      ///< m00, m10, m01, m20, ...: about the origin
     std::vector<named_quantity> central;  ///< mu20, mu11, mu02, ... (p + q >= 2); values
                                           ///< only when has_centroid
+    bool has_shape = false;               ///< degree >= 3 and has_centroid
+    shape_report shape;
+    bool extruded = false;                ///< --extrude was given
+    bool has_extrusion = false;           ///< and the region has area
+    extrusion_report extrusion;
+};
+
+/// The extent [z0, z1] of --extrude, in the points' arithmetic.
+template <class T>
+struct extent {
+    T z0;
+    T z1;
 };
 
 /// A scheme solved when the command runs (--tension, --mask), with the labels it gets.
@@ -95,6 +121,37 @@ scheme_report filled(scheme_report r, const Raw& raw, const Central& central) {
     return r;
 }
 
+// Adds the descriptors of a shape_moments result (nothing when there is no area).
+template <class Shape>
+void add_shape(scheme_report& r, const Shape& s) {
+    if (!s) return;
+    r.has_shape = true;
+    const auto& v = *s;
+    const std::pair<const char*, decltype(v.nu20)> nu[] = {{"nu20", v.nu20}, {"nu11", v.nu11}, {"nu02", v.nu02},
+                                                           {"nu30", v.nu30}, {"nu21", v.nu21}, {"nu12", v.nu12},
+                                                           {"nu03", v.nu03}};
+    for (const auto& [name, value] : nu) r.shape.normalized.push_back({name, make_quantity(value)});
+    for (std::size_t i = 0; i < 7; ++i) r.shape.hu[i] = make_quantity(v.hu[i]);
+}
+
+// Adds an extruded_mass_properties result: overflow when it could not be evaluated, nothing
+// more when the region has no area.
+template <class Extruded>
+void add_extrusion(scheme_report& r, const Extruded& e) {
+    r.extruded = true;
+    if (!e) {
+        if (e.status() != submoments::status::zero_area) r.overflow = true;
+        return;
+    }
+    r.has_extrusion = true;
+    r.extrusion.mass = make_quantity(e->mass);
+    for (std::size_t i = 0; i < 3; ++i) {
+        r.extrusion.center[i] = make_quantity(e->center[i]);
+        r.extrusion.principal_moments[i] = make_quantity(e->principal_moments[i]);
+        for (std::size_t j = 0; j < 3; ++j) r.extrusion.inertia[i][j] = make_quantity(e->inertia[i][j]);
+    }
+}
+
 template <class T>
 scheme_report labels(std::string scheme, std::string tension, int support, std::size_t n) {
     scheme_report r;
@@ -107,42 +164,51 @@ scheme_report labels(std::string scheme, std::string tension, int support, std::
 }
 
 template <class Scheme, int D, class T>
-scheme_report analyse_at(const std::vector<std::array<T, 2>>& points) {
-    return filled<D>(labels<T>(std::string(Scheme::name), std::string(Scheme::tension), Scheme::support,
-                               points.size()),
-                     submoments::moments<Scheme, D>(points),
-                     submoments::central_moments<Scheme, central_degree(D)>(points));
+scheme_report analyse_at(const std::vector<std::array<T, 2>>& points, const extent<T>* extrude) {
+    scheme_report r = filled<D>(labels<T>(std::string(Scheme::name), std::string(Scheme::tension),
+                                          Scheme::support, points.size()),
+                                submoments::moments<Scheme, D>(points),
+                                submoments::central_moments<Scheme, central_degree(D)>(points));
+    if constexpr (D >= 3) add_shape(r, submoments::shape_moments<Scheme>(points));
+    if (extrude) add_extrusion(r, submoments::extruded_mass_properties<Scheme>(points, extrude->z0, extrude->z1));
+    return r;
 }
 
 template <int D, class T>
-scheme_report analyse_run_time_at(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points) {
+scheme_report analyse_run_time_at(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points,
+                                  const extent<T>* extrude) {
     scheme_report r = labels<T>(s.scheme.name(), s.tension, s.scheme.support(), points.size());
     r.mask = s.mask;
-    return filled<D>(std::move(r), submoments::moments<D>(s.scheme, points),
-                     submoments::central_moments<central_degree(D)>(s.scheme, points));
+    r = filled<D>(std::move(r), submoments::moments<D>(s.scheme, points),
+                  submoments::central_moments<central_degree(D)>(s.scheme, points));
+    if constexpr (D >= 3) add_shape(r, submoments::shape_moments(s.scheme, points));
+    if (extrude) add_extrusion(r, submoments::extruded_mass_properties(s.scheme, points, extrude->z0, extrude->z1));
+    return r;
 }
 
 }  // namespace detail
 
 /// Moments with p + q <= degree (0 <= degree <= Scheme::max_degree) of the region bounded by
 /// the `Scheme` curve with control points `points` (non-empty, finite), T = double or
-/// mpq_class. Only what is asked for is evaluated, so a moment of a higher degree cannot
+/// mpq_class; at degree 3 also OpenCV's descriptors, and with `extrude` the prism's mass
+/// properties. Only what is asked for is evaluated, so a moment of a higher degree cannot
 /// overflow and spoil the others.
 template <class Scheme, class T, int D = 0>
-scheme_report analyse(const std::vector<std::array<T, 2>>& points, int degree) {
+scheme_report analyse(const std::vector<std::array<T, 2>>& points, int degree, const extent<T>* extrude = nullptr) {
     if constexpr (D < Scheme::max_degree) {
-        if (degree > D) return analyse<Scheme, T, D + 1>(points, degree);
+        if (degree > D) return analyse<Scheme, T, D + 1>(points, degree, extrude);
     }
-    return detail::analyse_at<Scheme, D>(points);
+    return detail::analyse_at<Scheme, D>(points, extrude);
 }
 
 /// The same for a scheme solved at run time, to at least max(degree, 1) (degree <= 3).
 template <class T, int D = 0>
-scheme_report analyse(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points, int degree) {
+scheme_report analyse(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points, int degree,
+                      const extent<T>* extrude = nullptr) {
     if constexpr (D < run_time_max_degree) {
-        if (degree > D) return analyse<T, D + 1>(s, points, degree);
+        if (degree > D) return analyse<T, D + 1>(s, points, degree, extrude);
     }
-    return detail::analyse_run_time_at<D>(s, points);
+    return detail::analyse_run_time_at<D>(s, points, extrude);
 }
 
 }  // namespace submoments_cli

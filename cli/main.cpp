@@ -23,6 +23,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <unistd.h>
@@ -43,6 +44,8 @@ struct options {
     int degree = 2;
     bool exact = false, json = false, help = false, version = false;
     std::string svg;
+    bool extrude = false;  // --extrude Z0,Z1
+    mpq_class z0, z1;
     std::string file = "-";
     bool file_given = false;
 };
@@ -73,7 +76,7 @@ std::string usage() {
     for (const auto& f : submoments::scheme_families())
         families += (families.empty() ? "" : ", ") + std::string(f.name) + " " + std::string(f.tension);
     return "usage: submoments [--scheme NAME|all] [--tension W] [--mask LIST [--name NAME]]\n"
-           "                  [--degree D] [--exact] [--json] [--svg FILE] [FILE]\n"
+           "                  [--degree D] [--exact] [--json] [--svg FILE] [--extrude Z0,Z1] [FILE]\n"
            "       submoments trace --scheme FAMILY ... (see submoments trace --help)\n"
            "\n"
            "Area, centroid and moments of the region enclosed by the closed subdivision curve\n"
@@ -98,6 +101,9 @@ std::string usage() {
                                   "shortens very long fractions, --json has them in full") +
            option_help("--json", "one JSON object per scheme and line instead of a table") +
            option_help("--svg FILE", "also draw the curves, centroids and principal axes into FILE") +
+           option_help("--extrude Z0,Z1", "also the mass properties of the prism region x [Z0, Z1] (unit density): "
+                                          "mass, 3D center, inertia tensor about it as PhysX and Jolt take it, "
+                                          "principal moments") +
            "  --help, --version\n"
            "\n"
            "Exit status: 0 on success; 2 for bad options or input, with a one-line message on\n"
@@ -217,6 +223,16 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
                     return false;
                 }
                 o.svg = value;
+            } else if (arg == "--extrude") {
+                std::vector<mpq_class> z;
+                if (!take_value() || !parse_option_numbers("--extrude", value, z, error)) return false;
+                if (z.size() != 2 || !(z[0] < z[1])) {
+                    error = "--extrude expects Z0,Z1 with Z0 < Z1, got " + quoted(value);
+                    return false;
+                }
+                o.extrude = true;
+                o.z0 = z[0];
+                o.z1 = z[1];
             } else if (arg == "--exact") {
                 if (!no_value()) return false;
                 o.exact = true;
@@ -270,10 +286,17 @@ template <class T>
 int run(const options& o, const run_time_scheme* custom, const std::vector<std::array<T, 2>>& points,
         const std::vector<std::array<double, 2>>& drawn_points) {
     std::vector<scheme_report> reports;
-    if (custom) reports.push_back(analyse(*custom, points, o.degree));
+    extent<T> z{T(0), T(0)};
+    if constexpr (std::is_floating_point_v<T>) {
+        z = {to_double(o.z0), to_double(o.z1)};
+    } else {
+        z = {o.z0, o.z1};
+    }
+    const extent<T>* extrude = o.extrude ? &z : nullptr;
+    if (custom) reports.push_back(analyse(*custom, points, o.degree, extrude));
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(points, o.degree));
+        if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(points, o.degree, extrude));
     });
     for (const auto& r : reports)
         if (r.overflow) {

@@ -102,9 +102,31 @@ std::string text_output(const std::vector<scheme_report>& reports) {
         } else {
             rows.push_back({"centroid", "none", r.exact ? "none" : ""});
         }
+        // A row of several values, such as a point.
+        auto add_list = [&](std::string name, const std::vector<const quantity*>& v) {
+            std::string doubles;
+            std::string exacts;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                doubles += (i ? ", " : "") + shortest(v[i]->value);
+                if (r.exact) exacts += (i ? ", " : "") + shortened(v[i]->exact, any_shortened);
+            }
+            rows.push_back({std::move(name), doubles, exacts});
+        };
         for (const auto& m : r.raw) add(m.name, m.value);
         if (r.has_centroid)
             for (const auto& m : r.central) add(m.name, m.value);
+        if (r.has_shape) {
+            for (const auto& m : r.shape.normalized) add(m.name, m.value);
+            for (std::size_t i = 0; i < r.shape.hu.size(); ++i) add("hu" + std::to_string(i + 1), r.shape.hu[i]);
+        }
+        if (r.has_extrusion) {
+            const extrusion_report& e = r.extrusion;
+            add("3d mass", e.mass);
+            add_list("3d center", {&e.center[0], &e.center[1], &e.center[2]});
+            for (std::size_t i = 0; i < 3; ++i)
+                add_list(i == 0 ? "inertia" : "", {&e.inertia[i][0], &e.inertia[i][1], &e.inertia[i][2]});
+            add_list("principal", {&e.principal_moments[0], &e.principal_moments[1], &e.principal_moments[2]});
+        }
 
         const std::string double_heading = "nearest double";
         std::size_t width = r.exact ? double_heading.size() : 0;
@@ -119,7 +141,7 @@ std::string text_output(const std::vector<scheme_report>& reports) {
         }
         if (!r.has_centroid)
             out += std::string("  (") + submoments::describe(submoments::status::zero_area) +
-                   ", nor central moments)\n";
+                   ", nor central moments" + (r.extruded ? ", nor a prism" : "") + ")\n";
     }
     return out;
 }
@@ -143,6 +165,30 @@ std::string json_output(const std::vector<scheme_report>& reports) {
         for (const auto& m : r.raw) out += ", \"" + m.name + "\": " + json_value(m.value, r.exact);
         for (const auto& m : r.central)
             out += ", \"" + m.name + "\": " + (r.has_centroid ? json_value(m.value, r.exact) : "null");
+        if (r.degree >= 3) {
+            for (const char* name : {"nu20", "nu11", "nu02", "nu30", "nu21", "nu12", "nu03"}) {
+                std::string value = "null";
+                for (const auto& m : r.shape.normalized)
+                    if (m.name == name) value = json_value(m.value, r.exact);
+                out += std::string(", \"") + name + "\": " + value;
+            }
+            std::vector<std::string> hu;
+            for (const auto& h : r.shape.hu) hu.push_back(json_value(h, r.exact));
+            out += ", \"hu\": " + (r.has_shape ? "[" + joined(hu, ", ") + "]" : std::string("null"));
+        }
+        if (r.extruded) {
+            const extrusion_report& e = r.extrusion;
+            const auto list = [&](const std::array<quantity, 3>& v) {
+                return "[" + json_value(v[0], r.exact) + ", " + json_value(v[1], r.exact) + ", " +
+                       json_value(v[2], r.exact) + "]";
+            };
+            out += ", \"extruded\": ";
+            out += r.has_extrusion ? "{\"mass\": " + json_value(e.mass, r.exact) + ", \"center\": " + list(e.center) +
+                                         ", \"inertia\": [" + list(e.inertia[0]) + ", " + list(e.inertia[1]) + ", " +
+                                         list(e.inertia[2]) + "], \"principal_moments\": " +
+                                         list(e.principal_moments) + "}"
+                                   : std::string("null");
+        }
         if (!r.has_centroid)
             out += std::string(", \"reason\": \"") + submoments::describe(submoments::status::zero_area) +
                    "; the central moments are undefined\"";

@@ -7,6 +7,7 @@
 ///     auto m2 = submoments::affine_moments(*submoments::moments<S, 2>(p), f);  // exact with mpq_class
 ///     auto q = submoments::translated_to_centroid<S>(p, {3, 4});              // centroid exactly (3, 4)
 ///     auto r = submoments::scaled_to_area<S>(p, 10);                          // area 10, same centroid
+///     auto t = submoments::shaped_to_second_moments<S>(p, {2, 0.5, 1});       // mu20, mu11, mu02
 ///
 /// Reachable by an affine map: any centroid, any area of the same sign, and second moments with
 /// the same det(mu) / area^4 (an affine map keeps it); preserve_moments (preserve.hpp) reaches
@@ -18,6 +19,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "central_moments.hpp"
 #include "centroid.hpp"
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
@@ -149,6 +151,66 @@ auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& ta
     f.a = {{{s, T(0)}, {T(0), s}}};
     f.b = {T((*c)[0] - s * (*c)[0]), T((*c)[1] - s * (*c)[1])};  // c stays put
     return R(transformed(points, f));
+}
+
+/// The curve mapped about its centroid by the symmetric positive definite M whose image has the
+/// central second moments (mu20, mu11, mu02) = `target` (so the principal axes and moments of
+/// your choice: target = R(θ) diag(λ1, λ2) R(θ)^T), for float and double. An affine map keeps
+/// det(mu) / area^4, so the area is not free: it becomes area * (det(target) / det(mu))^(1/4),
+/// which is what you get; to prescribe the area as well, choose λ1 λ2 = det(mu) (area' / area)^4.
+/// Under x' = c + M (x - c), mu' = det(M) M mu M^T; with s = det(M) = (det(target) / det(mu))^(1/4),
+/// M is the one symmetric positive definite solution of M mu M = target / s (the matrix geometric
+/// mean, which distorts the curve least). Status: as central_moments(), and unreachable when the
+/// target is not positive definite or the curve's own second moments are not (a clockwise or
+/// degenerate curve; reverse a clockwise one first).
+template <class Scheme, class Points, class = detail::enable_if_range<Points>>
+auto shaped_to_second_moments(const Points& points, const std::array<detail::coordinate_t<Points>, 3>& target) {
+    using T = detail::coordinate_t<Points>;
+    static_assert(std::is_floating_point_v<T>, "submoments: shaped_to_second_moments takes float or double points");
+    using R = result<std::vector<std::array<T, 2>>>;
+    const auto m = central_moments<Scheme, 2>(points);
+    if (!m) return R(m.status());
+    using C = double;
+    // 2 x 2 symmetric matrices as (a, b, c) = [[a, b], [b, c]].
+    using sym = std::array<C, 3>;
+    const auto det = [](const sym& x) { return x[0] * x[2] - x[1] * x[1]; };
+    const auto positive = [&](const sym& x) { return x[0] > 0 && x[2] > 0 && det(x) > 0; };
+    // sqrt of an SPD 2 x 2 matrix: (P + sqrt(det P) I) / sqrt(trace P + 2 sqrt(det P)).
+    const auto root = [&](const sym& x) {
+        const C d = std::sqrt(det(x));
+        const C t = std::sqrt(x[0] + x[2] + 2 * d);
+        return sym{(x[0] + d) / t, x[1] / t, (x[2] + d) / t};
+    };
+    const auto inverse = [&](const sym& x) {
+        const C d = det(x);
+        return sym{x[2] / d, -x[1] / d, x[0] / d};
+    };
+    const auto product = [](const sym& x, const sym& y, const sym& z) {  // x y z, symmetric when x = z
+        const C a = x[0] * y[0] + x[1] * y[1], b = x[0] * y[1] + x[1] * y[2];
+        const C c = x[1] * y[0] + x[2] * y[1], d = x[1] * y[1] + x[2] * y[2];
+        return sym{a * z[0] + b * z[1], a * z[1] + b * z[2], c * z[1] + d * z[2]};
+    };
+    const sym mu = {C((*m)(2, 0)), C((*m)(1, 1)), C((*m)(0, 2))};
+    sym goal = {C(target[0]), C(target[1]), C(target[2])};
+    if (!positive(mu) || !positive(goal)) return R(status::unreachable);
+    const C s = std::sqrt(std::sqrt(det(goal) / det(mu)));
+    for (C& v : goal) v /= s;
+    // M = mu^(-1/2) (mu^(1/2) goal mu^(1/2))^(1/2) mu^(-1/2).
+    const sym h = root(mu);
+    const sym h_inverse = inverse(h);
+    const sym map = product(h_inverse, root(product(h, goal, h)), h_inverse);
+    const C cx = C(m->centroid[0]);
+    const C cy = C(m->centroid[1]);
+    // Applied as x' = c + M (x - c), not as a x + b: far from the origin b would cancel.
+    const detail::point_access<Points> p(points);
+    std::vector<std::array<T, 2>> out;
+    out.reserve(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        const C dx = C(p.x(k)) - cx;
+        const C dy = C(p.y(k)) - cy;
+        out.push_back({T(cx + map[0] * dx + map[1] * dy), T(cy + map[1] * dx + map[2] * dy)});
+    }
+    return R(std::move(out));
 }
 
 }  // namespace submoments

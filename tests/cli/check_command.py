@@ -2,7 +2,8 @@
 """Runs the submoments command and checks what it prints (Python 3, standard library only).
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
-CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time, trace.
+CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time, trace,
+shape_and_extrusion.
 """
 import json
 import math
@@ -140,6 +141,9 @@ def check_paper_values():
 FRACTION = re.compile(r"-?\d+(/\d+)?")
 
 
+NU_KEYS = ["nu20", "nu11", "nu02", "nu30", "nu21", "nu12", "nu03"]
+
+
 def moment_keys(degree):
     raw = [f"m{d - q}{q}" for d in range(degree + 1) for q in range(d + 1)]
     central = [f"mu{d - q}{q}" for d in range(2, degree + 1) for q in range(d + 1)]
@@ -159,12 +163,16 @@ def check_json():
                 obj = json.loads(lines[0])
                 raw, central = moment_keys(degree)
                 tension = ["tension"] if scheme in TENSIONS else []
-                keys = ["scheme"] + tension + ["n", "exact", "degree", "area", "centroid"] + raw + central
+                shape = NU_KEYS + ["hu"] if degree >= 3 else []
+                keys = ["scheme"] + tension + ["n", "exact", "degree", "area", "centroid"] + raw + central + shape
                 check(list(obj) == keys, f"{args}: keys {list(obj)} != {keys}")
                 check(obj["scheme"] == scheme and obj["n"] == 5 and obj["degree"] == degree
                       and obj["exact"] == bool(mode) and obj.get("tension") == TENSIONS.get(scheme),
                       f"{args}: header {obj}")
                 values = [obj["area"]] + obj["centroid"] + [obj[k] for k in raw + central]
+                if degree >= 3:
+                    check(isinstance(obj["hu"], list) and len(obj["hu"]) == 7, f"{args}: hu {obj['hu']}")
+                    values += [obj[k] for k in NU_KEYS] + obj["hu"]
                 if mode:
                     check(all(isinstance(v, str) and FRACTION.fullmatch(v) for v in values),
                           f"{args}: exact values must be strings of fractions: {values}")
@@ -665,9 +673,50 @@ def check_trace():
         check(len(curves) == 1 and len(points_of(curves[0])) >= 200, f"trace --svg: the curve of {g.get('data-tension')}")
 
 
+def check_shape_and_extrusion():
+    """--degree 3 adds OpenCV's nu and Hu's invariants; --extrude the prism, against the formulas."""
+    # The unit square under the linear scheme (the polygon itself): m00 = 1, mu20 = mu02 = 1/12,
+    # so nu20 = nu02 = 1/12, hu1 = 1/6, every odd moment 0.
+    obj = one(["--exact", "--scheme", "linear", "--degree", "3"], SQUARE)
+    check(F(obj["nu20"]) == F(1, 12) and F(obj["nu02"]) == F(1, 12) and F(obj["nu11"]) == 0,
+          f"square nu: {obj}")
+    check([F(h) for h in obj["hu"]] == [F(1, 6)] + [F(0)] * 6, f"square hu: {obj['hu']}")
+    # Clockwise: the same positive descriptors, as OpenCV's contour moments.
+    reverse = one(["--exact", "--scheme", "linear", "--degree", "3"], "0 1\n1 1\n1 0\n0 0\n")
+    check(reverse["hu"] == obj["hu"] and reverse["nu20"] == obj["nu20"], f"clockwise square: {reverse}")
+
+    # A 2 x 1 rectangle from z = 0 to 3, exactly: mass 6, center (1, 1/2, 3/2),
+    # I_xx = m (1 + 9) / 12, I_yy = m (4 + 9) / 12, I_zz = m (4 + 1) / 12, no products.
+    rect = "0 0\n2 0\n2 1\n0 1\n"
+    obj = one(["--exact", "--scheme", "linear", "--extrude", "0,3"], rect)
+    e = obj.get("extruded")
+    check(isinstance(e, dict), f"--extrude: {obj}")
+    if isinstance(e, dict):
+        check(F(e["mass"]) == 6 and [F(c) for c in e["center"]] == [1, F(1, 2), F(3, 2)], f"--extrude: {e}")
+        want = [[F(5), 0, 0], [0, F(13, 2), 0], [0, 0, F(5, 2)]]
+        check([[F(v) for v in row] for row in e["inertia"]] == want, f"--extrude inertia: {e['inertia']}")
+        check([F(v) for v in e["principal_moments"]] == [F(13, 2), F(5), F(5, 2)], f"--extrude principal: {e}")
+    # Double agrees; every scheme and a run-time one give a prism; the text shows it.
+    for args in (["--scheme", "cubic-bspline"], ["--scheme", "four-point", "--tension", "1/10"]):
+        d = one(args + ["--extrude", "-1,1"], WHALE)
+        x = one(args + ["--extrude", "-1,1", "--exact"], WHALE)
+        check(abs(d["extruded"]["mass"] - float(F(x["extruded"]["mass"]))) <= 1e-14 * abs(d["extruded"]["mass"]),
+              f"{args} --extrude: double {d['extruded']} against exact {x['extruded']}")
+        check(F(x["extruded"]["mass"]) == 2 * abs(F(x["area"])), f"{args}: prism mass = 2 |area|")
+    code, out, err = run(["--scheme", "chaikin", "--extrude", "0,1"], WHALE)
+    check(code == 0 and "3d mass" in out and "inertia" in out and "principal" in out, f"--extrude text: {out}")
+    # No area: no prism, and it says so.
+    obj = one(["--scheme", "chaikin", "--extrude", "0,1"], "0 0\n1 0\n3 0\n")
+    check(obj["extruded"] is None, f"flat curve --extrude: {obj}")
+    for bad in ("1,1", "2,1", "1", "1,2,3", "a,b"):
+        code, out, err = run(["--extrude", bad], WHALE)
+        check(code == 2 and out == "" and "--extrude" in err and err.count("\n") == 1, f"--extrude {bad}: {code} {err!r}")
+
+
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
           "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
-          "overflow": check_overflow, "run_time": check_run_time, "trace": check_trace}
+          "overflow": check_overflow, "run_time": check_run_time, "trace": check_trace,
+          "shape_and_extrusion": check_shape_and_extrusion}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:

@@ -63,7 +63,7 @@ TEST_CASE("affine_moments: the image's moments from the moments alone equal thos
     });
 }
 
-TEST_CASE("design: prescribed centroid and area exactly; an affine map keeps det(mu) / area^4") {
+TEST_CASE("design: prescribed centroid and area exactly, and an affine map keeps det(mu) / area^4") {
     std::mt19937_64 rng(92);
     using S = sm::dual_three_point;
     auto p = test::random_rational_polygon(rng, 8);
@@ -123,4 +123,41 @@ TEST_CASE("design: double, far from the origin") {
         for (int q = 0; q <= d; ++q) CHECK(predicted(d - q, q) == Approx((*turned)(d - q, q)).epsilon(1e-13).margin(1e-13));
     CHECK(sm::translated_to_centroid<S>(test::slanted_collinear(), {0.0, 0.0}).status() == sm::status::zero_area);
     CHECK(sm::scaled_to_area<S>(std::vector<test::point>{}, 1.0).status() == sm::status::no_points);
+}
+
+TEST_CASE("design: prescribed principal axes and moments by an affine map, every scheme, far from the origin") {
+    std::mt19937_64 rng(94);
+    sm::for_each_scheme([&](auto tag) {
+        using S = decltype(tag);
+        for (double offset : {0.0, 1e4}) {
+            const auto p = test::translated(test::random_star(rng, 16), offset, offset / 2);
+            // Principal moments 0.3 and 0.05 along an axis at 0.4 rad.
+            const double c = std::cos(0.4), s = std::sin(0.4), l1 = 0.3, l2 = 0.05;
+            const std::array<double, 3> target = {l1 * c * c + l2 * s * s, (l1 - l2) * c * s, l1 * s * s + l2 * c * c};
+            const auto before = sm::central_moments<S, 2>(p);
+            const auto r = sm::shaped_to_second_moments<S>(p, target);
+            INFO(S::name << " offset " << offset);
+            REQUIRE(before);
+            REQUIRE(r);
+            const auto after = sm::central_moments<S, 2>(*r);
+            REQUIRE(after);
+            const double scale = l1;
+            CHECK(std::fabs((*after)(2, 0) - target[0]) <= 1e-12 * scale * (1 + offset * 1e-2));
+            CHECK(std::fabs((*after)(1, 1) - target[1]) <= 1e-12 * scale * (1 + offset * 1e-2));
+            CHECK(std::fabs((*after)(0, 2) - target[2]) <= 1e-12 * scale * (1 + offset * 1e-2));
+            // The centroid stays; the area follows the invariant det(mu) / area^4.
+            CHECK(std::fabs(after->centroid[0] - before->centroid[0]) <= 1e-9 * (1 + offset));
+            const double det_before = (*before)(2, 0) * (*before)(0, 2) - (*before)(1, 1) * (*before)(1, 1);
+            const double expected_area = before->area * std::pow(l1 * l2 / det_before, 0.25);
+            CHECK(after->area == Approx(expected_area).epsilon(1e-11));
+            const auto mass = sm::mass_properties<S>(*r);
+            CHECK(mass->principal_angle == Approx(0.4).epsilon(1e-10));
+        }
+    });
+    const auto p = test::random_star(rng, 10);
+    CHECK(sm::shaped_to_second_moments<sm::chaikin>(p, {1.0, 2.0, 1.0}).status() == sm::status::unreachable);
+    CHECK(sm::shaped_to_second_moments<sm::chaikin>(test::reversed(p), {1.0, 0.0, 1.0}).status() ==
+          sm::status::unreachable);
+    CHECK(sm::shaped_to_second_moments<sm::chaikin>(test::slanted_collinear(), {1.0, 0.0, 1.0}).status() ==
+          sm::status::zero_area);
 }

@@ -252,7 +252,7 @@ TEST_CASE("extrusion: empty and non-finite extents, densities and curves") {
     CHECK(sm::extruded_mass_properties<sm::chaikin>(bad_point, 0.0, 1.0).status() == sm::status::non_finite_input);
 }
 
-TEST_CASE("extrusion: float, long double and interleaved points; density scales mass and inertia") {
+TEST_CASE("extrusion: float, long double and interleaved points, and density scales mass and inertia") {
     const auto p = test::rectangle(4, 2, 0.4, 1, -1);
     const auto d = sm::extruded_mass_properties<sm::cubic_bspline>(p, 0.0, 3.0);
     REQUIRE(d);
