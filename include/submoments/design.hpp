@@ -139,17 +139,16 @@ template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& target_area) {
     using T = detail::coordinate_t<Points>;
     using R = result<std::vector<std::array<T, 2>>>;
-    const auto m = moments<Scheme, 1>(points);
+    const auto m = central_moments<Scheme, 1>(points);  // area and centroid in one evaluation
     if (!m) return R(m.status());
-    const auto c = centroid<Scheme>(points);
-    if (!c) return R(c.status());
-    const T ratio = T(target_area / (*m)(0, 0));
+    const auto& c = m->centroid;
+    const T ratio = T(target_area / m->area);
     if (!(ratio > 0)) return R(status::unreachable);
     T s;
     if (!detail::square_root_of(ratio, s)) return R(status::unreachable);
     affine_map<T> f;
     f.a = {{{s, T(0)}, {T(0), s}}};
-    f.b = {T((*c)[0] - s * (*c)[0]), T((*c)[1] - s * (*c)[1])};  // c stays put
+    f.b = {T(c[0] - s * c[0]), T(c[1] - s * c[1])};  // c stays put
     return R(transformed(points, f));
 }
 

@@ -21,6 +21,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "area.hpp"
 #include "central_moments.hpp"
 #include "detail/points.hpp"
 #include "gradient.hpp"
@@ -136,8 +137,8 @@ inline bool solve_small(int k, double (&a)[6][6], double (&b)[6]) {
 /// within 1e-5, after its rounding. `options` pins points and weights them. One curve each (contiguous ranges of
 /// points of float or double).
 ///
-/// Status: the reference's own (no_points, non_finite_input, and zero_area when the centroid or
-/// second moments are kept of a curve without area); no_points or non_finite_input for `edited`;
+/// Status: the reference's own (no_points, non_finite_input, and zero_area when it has no area:
+/// the kept quantities are measured relative to it); no_points or non_finite_input for `edited`;
 /// unreachable when the free points cannot change the kept moments independently (every point
 /// pinned, a pinned or weight index out of range, a weight that is not positive, or a degenerate
 /// configuration); not_converged when the iterations did not reach the tolerance (the curve
@@ -153,21 +154,24 @@ auto preserve_moments(const Points& reference, const Edited& edited, keep what, 
     constexpr int D = 2;
 
     // The targets, from the reference in double.
-    const auto ref = moments<Scheme, D>(reference);
-    if (!ref) return R(ref.status());
-    double target[6] = {(*ref)(0, 0), 0, 0, 0, 0, 0};
     const bool needs_centroid = keeps(what, keep::centroid) || keeps(what, keep::second_moments);
-    if (needs_centroid && !(std::fabs(target[0]) > 0)) return R(status::zero_area);
-    if (needs_centroid) {
+    double target[6] = {};
+    if (needs_centroid) {  // one evaluation of the reference for all targets
         const auto central = central_moments<Scheme, D>(reference);
         if (!central) return R(central.status());
+        target[0] = static_cast<double>(central->area);
         target[1] = static_cast<double>(central->centroid[0]);
         target[2] = static_cast<double>(central->centroid[1]);
         target[3] = static_cast<double>((*central)(2, 0));
         target[4] = static_cast<double>((*central)(1, 1));
         target[5] = static_cast<double>((*central)(0, 2));
+    } else {
+        const auto area_of_reference = area<Scheme>(reference);
+        if (!area_of_reference) return R(area_of_reference.status());
+        target[0] = static_cast<double>(*area_of_reference);
     }
     const double area_scale = std::fabs(target[0]);
+    if (!(area_scale > 0)) return R(status::zero_area);  // nothing to scale the constraints by
     const double scale[3] = {area_scale, area_scale * std::sqrt(area_scale), area_scale * area_scale};
 
     const detail::point_access<Edited> in(edited);

@@ -200,6 +200,8 @@ TEST_CASE("preserve_moments: float points, and what cannot be done") {
           sm::status::no_points);
     CHECK(sm::preserve_moments<sm::chaikin>(test::slanted_collinear(), e.after, centroid_and_area).status() ==
           sm::status::zero_area);
+    const std::vector<point> flat = {{0, 0}, {1, 0}, {3, 0}};  // exactly no area: nothing to keep it relative to
+    CHECK(sm::preserve_moments<sm::chaikin>(flat, e.after, sm::keep::area).status() == sm::status::zero_area);
     auto nan = e.after;
     nan[3][0] = std::nan("");
     CHECK(sm::preserve_moments<sm::chaikin>(e.before, nan, sm::keep::area).status() == sm::status::non_finite_input);

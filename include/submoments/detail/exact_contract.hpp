@@ -135,6 +135,39 @@ void divide_by_table_denominators(const exact_form_view& form, mpq_class* out) {
         for (int q = 0; q <= d; ++q, ++mu) out[mu] /= mpq_class(form.denominator(d));
 }
 
+/// The common denominators lx, ly of the x and y coordinates of the n points; false (and lx, ly
+/// left partial) as soon as they grow past a few times the largest single denominator, when
+/// products over them would be huge (many distinct primes).
+template <class Access>
+bool common_denominators(const Access& points, std::size_t n, mpz_class& lx, mpz_class& ly) {
+    lx = 1;
+    ly = 1;
+    std::size_t largest = 1;
+    for (std::size_t i = 0; i < n; ++i) {
+        const mpz_class& dx = points.x(i).get_den();
+        const mpz_class& dy = points.y(i).get_den();
+        largest = std::max({largest, bit_size(dx), bit_size(dy)});
+        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), dx.get_mpz_t());
+        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), dy.get_mpz_t());
+        if (std::max(bit_size(lx), bit_size(ly)) > 4 * largest + 64) return false;
+    }
+    return true;
+}
+
+/// The integers X_i = x_i lx, Y_i = y_i ly of the n points over their common denominators.
+template <class Access>
+void integer_coordinates(const Access& points, std::size_t n, const mpz_class& lx, const mpz_class& ly,
+                         std::vector<mpz_class>& xs, std::vector<mpz_class>& ys) {
+    xs.resize(n);
+    ys.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
+        xs[i] *= points.x(i).get_num();
+        mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
+        ys[i] *= points.y(i).get_num();
+    }
+}
+
 /// Raw moments M_{p,q}, p + q <= D, in the order of moment_index, of n >= 1 points (indices wrap).
 ///
 /// Two ways, chosen by the size of the common denominators:
@@ -150,30 +183,13 @@ void contract_exact(const exact_form_view& form, const Access& points, std::size
     constexpr int count = moment_count(D);
     const int m = form.support;
 
-    // Common denominators, given up as soon as they grow past a few times the largest one.
-    mpz_class lx = 1;
-    mpz_class ly = 1;
-    std::size_t largest = 1;
-    bool common = true;
-    for (std::size_t i = 0; i < n && common; ++i) {
-        const mpz_class& dx = points.x(i).get_den();
-        const mpz_class& dy = points.y(i).get_den();
-        largest = std::max({largest, bit_size(dx), bit_size(dy)});
-        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), dx.get_mpz_t());
-        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), dy.get_mpz_t());
-        common = std::max(bit_size(lx), bit_size(ly)) <= 4 * largest + 64;
-    }
-
+    mpz_class lx;
+    mpz_class ly;
     mpz_class numerators[count];
-    if (common) {
-        std::vector<mpz_class> xs(n);
-        std::vector<mpz_class> ys(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
-            xs[i] *= points.x(i).get_num();
-            mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
-            ys[i] *= points.y(i).get_num();
-        }
+    if (common_denominators(points, n, lx, ly)) {
+        std::vector<mpz_class> xs;
+        std::vector<mpz_class> ys;
+        integer_coordinates(points, n, lx, ly, xs, ys);
         integer_patterns<D>(form, xs, ys, 0, n, numerators);
         over_coordinate_denominators<D>(numerators, lx, ly, out);
         divide_by_table_denominators<D>(form, out);
@@ -224,31 +240,18 @@ template <int D, class Form, class Access, class Q>
 void exact_gradients(const Form& form, const Access& points, std::vector<Q>& grad) {
     constexpr int count = moment_count(D);
     const std::size_t n = points.size();
-    using Z = std::decay_t<decltype(form.numerator(0))>;
-    Z lx = 1;
-    Z ly = 1;
-    std::size_t largest = 1;
-    bool common = true;
-    for (std::size_t i = 0; i < n && common; ++i) {
-        largest = std::max({largest, bit_size(points.x(i).get_den()), bit_size(points.y(i).get_den())});
-        mpz_lcm(lx.get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
-        mpz_lcm(ly.get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
-        common = std::max(bit_size(lx), bit_size(ly)) <= 4 * largest + 64;
-    }
-    if (!common) {
+    using Z = mpz_class;
+    Z lx;
+    Z ly;
+    if (!common_denominators(points, n, lx, ly)) {
         add_gradients<D, Q>(
             form, [&](std::size_t t, int d) { return exact_coefficient<Q>(form, t, d); }, n,
             [&](std::size_t i) { return Q(points.x(i)); }, [&](std::size_t i) { return Q(points.y(i)); }, grad.data());
         return;
     }
-    std::vector<Z> xs(n);
-    std::vector<Z> ys(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        mpz_divexact(xs[i].get_mpz_t(), lx.get_mpz_t(), points.x(i).get_den_mpz_t());
-        xs[i] *= points.x(i).get_num();
-        mpz_divexact(ys[i].get_mpz_t(), ly.get_mpz_t(), points.y(i).get_den_mpz_t());
-        ys[i] *= points.y(i).get_num();
-    }
+    std::vector<Z> xs;
+    std::vector<Z> ys;
+    integer_coordinates(points, n, lx, ly, xs, ys);
     std::vector<Z> sums(n * 2 * count, Z(0));
     add_gradients<D, Z>(
         form, [&](std::size_t t, int) -> const Z& { return form.numerator(t); }, n,
