@@ -247,7 +247,7 @@ auto subdivide(const custom_scheme& s, const Points& points) {
 /// scheme or was solved to a degree below 3 (the compile-time check of the tags becomes a status).
 template <class Points, class = detail::enable_if_range<Points>>
 auto shape_moments(const custom_scheme& s, const Points& points) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     return detail::shape_moments_from<T>(detail::custom_local<3>(s, points));
 }
 
@@ -256,7 +256,7 @@ auto shape_moments(const custom_scheme& s, const Points& points) {
 template <class Points, class = detail::enable_if_range<Points>>
 auto extruded_mass_properties(const custom_scheme& s, const Points& points, const detail::coordinate_t<Points>& z0,
                               const detail::coordinate_t<Points>& z1, const detail::coordinate_t<Points>& density = 1) {
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::extruded_from<T>(detail::custom_local<2>(s, points), C(z0), C(z1), C(density));
 }

@@ -158,7 +158,7 @@ template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto extruded_mass_properties(const Points& points, const detail::coordinate_t<Points>& z0,
                               const detail::coordinate_t<Points>& z1, const detail::coordinate_t<Points>& density = 1) {
     const auto local = detail::evaluate_local<Scheme, 2>(points);
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::extruded_from<T>(local, C(z0), C(z1), C(density));
 }

@@ -144,7 +144,7 @@ constexpr void check_shape_degree() {
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto shape_moments(const Points& points) {
     detail::check_shape_degree<Scheme>();
-    using T = typename detail::point_access<Points>::value_type;
+    using T = detail::coordinate_t<Points>;
     if constexpr (Scheme::max_degree >= 3) {
         return detail::shape_moments_from<T>(detail::evaluate_local<Scheme, 3>(points));
     } else {  // only the static_assert's message, no errors from the evaluation after it
