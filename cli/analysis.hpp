@@ -1,7 +1,7 @@
 #pragma once
 // What the command reports for one scheme, built in or solved at run time: the library's raw
 // and central moments at the degree asked for, kept both as exact text (in --exact mode) and
-// as doubles.
+// as doubles, of the region bounded by one or several curves together.
 
 #include "number.hpp"
 
@@ -49,7 +49,8 @@ struct scheme_report {
     std::string tension;                ///< "" when the scheme has none
     std::vector<std::string> mask;      ///< the weights of a --mask scheme, exact; else empty
     int support = 0;
-    std::size_t n = 0;
+    std::size_t n = 0;                  ///< control points, of all curves together
+    std::size_t curves = 1;             ///< the curves that bound the region together
     bool exact = false;
     int degree = 0;                     ///< the moments have p + q <= degree
     bool overflow = false;              ///< a double result overflowed: nothing below is valid
@@ -65,6 +66,19 @@ struct scheme_report {
     bool has_extrusion = false;           ///< and the region has area
     extrusion_report extrusion;
 };
+
+/// Closed curves, each its control points: the region they bound together, each counted with
+/// its orientation, so that a clockwise curve inside a counter-clockwise one is a hole.
+template <class T>
+using curve_list = std::vector<std::vector<std::array<T, 2>>>;
+
+/// All the control points of `curves`.
+template <class T>
+std::size_t point_count(const curve_list<T>& curves) {
+    std::size_t n = 0;
+    for (const auto& c : curves) n += c.size();
+    return n;
+}
 
 /// The extent [z0, z1] of --extrude, in the points' arithmetic.
 template <class T>
@@ -96,7 +110,7 @@ inline std::string moment_name(const char* prefix, int p, int q) {
 constexpr int central_degree(int degree) { return degree > 1 ? degree : 1; }
 
 // `r` with its labels, filled with the moments through degree D; `raw` and `central` are the
-// library's results for the same points.
+// library's results for the same curves.
 template <int D, class Raw, class Central>
 scheme_report filled(scheme_report r, const Raw& raw, const Central& central) {
     r.degree = D;
@@ -153,62 +167,64 @@ void add_extrusion(scheme_report& r, const Extruded& e) {
 }
 
 template <class T>
-scheme_report labels(std::string scheme, std::string tension, int support, std::size_t n) {
+scheme_report labels(std::string scheme, std::string tension, int support, const curve_list<T>& curves) {
     scheme_report r;
     r.scheme = std::move(scheme);
     r.tension = std::move(tension);
     r.support = support;
-    r.n = n;
+    r.n = point_count(curves);
+    r.curves = curves.size();
     r.exact = !std::is_floating_point_v<T>;
     return r;
 }
 
+// The library sums the moments of a range of curves with their winding (one curve gives what
+// the curve alone gives).
 template <class Scheme, int D, class T>
-scheme_report analyse_at(const std::vector<std::array<T, 2>>& points, const extent<T>* extrude) {
+scheme_report analyse_at(const curve_list<T>& curves, const extent<T>* extrude) {
     scheme_report r = filled<D>(labels<T>(std::string(Scheme::name), std::string(Scheme::tension),
-                                          Scheme::support, points.size()),
-                                submoments::moments<Scheme, D>(points),
-                                submoments::central_moments<Scheme, central_degree(D)>(points));
-    if constexpr (D >= 3) add_shape(r, submoments::shape_moments<Scheme>(points));
-    if (extrude) add_extrusion(r, submoments::extruded_mass_properties<Scheme>(points, extrude->z0, extrude->z1));
+                                          Scheme::support, curves),
+                                submoments::moments<Scheme, D>(curves),
+                                submoments::central_moments<Scheme, central_degree(D)>(curves));
+    if constexpr (D >= 3) add_shape(r, submoments::shape_moments<Scheme>(curves));
+    if (extrude) add_extrusion(r, submoments::extruded_mass_properties<Scheme>(curves, extrude->z0, extrude->z1));
     return r;
 }
 
 template <int D, class T>
-scheme_report analyse_run_time_at(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points,
-                                  const extent<T>* extrude) {
-    scheme_report r = labels<T>(s.scheme.name(), s.tension, s.scheme.support(), points.size());
+scheme_report analyse_run_time_at(const run_time_scheme& s, const curve_list<T>& curves, const extent<T>* extrude) {
+    scheme_report r = labels<T>(s.scheme.name(), s.tension, s.scheme.support(), curves);
     r.mask = s.mask;
-    r = filled<D>(std::move(r), submoments::moments<D>(s.scheme, points),
-                  submoments::central_moments<central_degree(D)>(s.scheme, points));
-    if constexpr (D >= 3) add_shape(r, submoments::shape_moments(s.scheme, points));
-    if (extrude) add_extrusion(r, submoments::extruded_mass_properties(s.scheme, points, extrude->z0, extrude->z1));
+    r = filled<D>(std::move(r), submoments::moments<D>(s.scheme, curves),
+                  submoments::central_moments<central_degree(D)>(s.scheme, curves));
+    if constexpr (D >= 3) add_shape(r, submoments::shape_moments(s.scheme, curves));
+    if (extrude) add_extrusion(r, submoments::extruded_mass_properties(s.scheme, curves, extrude->z0, extrude->z1));
     return r;
 }
 
 }  // namespace detail
 
 /// Moments with p + q <= degree (0 <= degree <= Scheme::max_degree) of the region bounded by
-/// the `Scheme` curve with control points `points` (non-empty, finite), T = double or
-/// mpq_class; at degree 3 also OpenCV's descriptors, and with `extrude` the prism's mass
-/// properties. Only what is asked for is evaluated, so a moment of a higher degree cannot
-/// overflow and spoil the others.
+/// the `Scheme` curves on the control points `curves` together (at least one curve, none
+/// empty, all finite), T = double or mpq_class; at degree 3 also OpenCV's descriptors, and
+/// with `extrude` the prism's mass properties. Only what is asked for is evaluated, so a
+/// moment of a higher degree cannot overflow and spoil the others.
 template <class Scheme, class T, int D = 0>
-scheme_report analyse(const std::vector<std::array<T, 2>>& points, int degree, const extent<T>* extrude = nullptr) {
+scheme_report analyse(const curve_list<T>& curves, int degree, const extent<T>* extrude = nullptr) {
     if constexpr (D < Scheme::max_degree) {
-        if (degree > D) return analyse<Scheme, T, D + 1>(points, degree, extrude);
+        if (degree > D) return analyse<Scheme, T, D + 1>(curves, degree, extrude);
     }
-    return detail::analyse_at<Scheme, D>(points, extrude);
+    return detail::analyse_at<Scheme, D>(curves, extrude);
 }
 
 /// The same for a scheme solved at run time, to at least max(degree, 1) (degree <= 3).
 template <class T, int D = 0>
-scheme_report analyse(const run_time_scheme& s, const std::vector<std::array<T, 2>>& points, int degree,
+scheme_report analyse(const run_time_scheme& s, const curve_list<T>& curves, int degree,
                       const extent<T>* extrude = nullptr) {
     if constexpr (D < run_time_max_degree) {
-        if (degree > D) return analyse<T, D + 1>(s, points, degree, extrude);
+        if (degree > D) return analyse<T, D + 1>(s, curves, degree, extrude);
     }
-    return detail::analyse_run_time_at<D>(s, points, extrude);
+    return detail::analyse_run_time_at<D>(s, curves, extrude);
 }
 
 }  // namespace submoments_cli

@@ -1,4 +1,4 @@
-// The submoments command: moments of the region bounded by a subdivision curve (a built-in
+// The submoments command: moments of the region bounded by closed subdivision curves (a built-in
 // scheme, a family at another tension, or a mask of your own), read from a point file, printed
 // as a table or JSON, optionally drawn as SVG. `submoments trace ...` is the subcommand of
 // trace_command.hpp.
@@ -79,11 +79,16 @@ std::string usage() {
            "                  [--degree D] [--exact] [--json] [--svg FILE] [--extrude Z0,Z1] [FILE]\n"
            "       submoments trace --scheme FAMILY ... (see submoments trace --help)\n"
            "\n"
-           "Area, centroid and moments of the region enclosed by the closed subdivision curve\n"
+           "Area, centroid and moments of the region enclosed by the closed subdivision curves\n"
            "whose control points are read from FILE (or standard input, also as \"-\").\n"
            "One point per line: two numbers separated by white space or a comma. A number is\n"
            "an integer, a decimal (-0.25, 1e-3) or a fraction (1/3). Blank lines and lines\n"
            "starting with # are skipped. Counter-clockwise curves have positive area.\n"
+           "\n"
+           "A line holding only --- ends one curve and starts the next. The region is that of\n"
+           "all the curves together, each counted with its orientation, so that a clockwise\n"
+           "curve inside a counter-clockwise one is a hole. A 4 x 4 square with a hole, area 15:\n"
+           "  printf '0 0\\n4 0\\n4 4\\n0 4\\n---\\n1 1\\n1 2\\n2 2\\n2 1\\n' | submoments --scheme linear\n"
            "\n" +
            option_help("--scheme NAME", builtin_names() + ", or all (the default)") +
            option_help("--tension W", "with --scheme FAMILY: that family at tension W instead of its usual one, "
@@ -100,7 +105,8 @@ std::string usage() {
            option_help("--exact", "rational arithmetic; decimals are read exactly (0.1 is 1/10); the table "
                                   "shortens very long fractions, --json has them in full") +
            option_help("--json", "one JSON object per scheme and line instead of a table") +
-           option_help("--svg FILE", "also draw the curves, centroids and principal axes into FILE") +
+           option_help("--svg FILE", "also draw the curves, centroids and principal axes into FILE; the region "
+                                     "is filled by the curves' winding, so holes show") +
            option_help("--extrude Z0,Z1", "also the mass properties of the prism region x [Z0, Z1] (unit density): "
                                           "mass, 3D center, inertia tensor about it as PhysX and Jolt take it, "
                                           "principal moments") +
@@ -281,10 +287,11 @@ bool solve(const options& o, run_time_scheme& s, std::string& error) {
 }
 
 // Everything is computed before anything is printed, so that an error leaves stdout empty.
-// `custom` is the scheme solved at run time, or null for the chosen built-in schemes.
+// `custom` is the scheme solved at run time, or null for the chosen built-in schemes. The
+// curves bound one region together; `drawn` are the same in double.
 template <class T>
-int run(const options& o, const run_time_scheme* custom, const std::vector<std::array<T, 2>>& points,
-        const std::vector<std::array<double, 2>>& drawn_points) {
+int run(const options& o, const run_time_scheme* custom, const curve_list<T>& curves,
+        const curve_list<double>& drawn) {
     std::vector<scheme_report> reports;
     extent<T> z{T(0), T(0)};
     if constexpr (std::is_floating_point_v<T>) {
@@ -293,10 +300,10 @@ int run(const options& o, const run_time_scheme* custom, const std::vector<std::
         z = {o.z0, o.z1};
     }
     const extent<T>* extrude = o.extrude ? &z : nullptr;
-    if (custom) reports.push_back(analyse(*custom, points, o.degree, extrude));
+    if (custom) reports.push_back(analyse(*custom, curves, o.degree, extrude));
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(points, o.degree, extrude));
+        if (selected(o, scheme::name)) reports.push_back(analyse<scheme>(curves, o.degree, extrude));
     });
     for (const auto& r : reports)
         if (r.overflow) {
@@ -306,15 +313,16 @@ int run(const options& o, const run_time_scheme* custom, const std::vector<std::
 
     if (!o.svg.empty()) {
         std::vector<panel> panels;
-        if (custom) panels.push_back(make_panel(custom->scheme, reports[0], drawn_points));
+        if (custom) panels.push_back(make_panel(custom->scheme, reports[0], drawn));
         submoments::for_each_scheme([&](auto tag) {
             using scheme = decltype(tag);
             if (selected(o, scheme::name))
-                panels.push_back(make_panel<scheme>(reports[panels.size()], drawn_points));
+                panels.push_back(make_panel<scheme>(reports[panels.size()], drawn));
         });
+        const std::size_t n = point_count(curves);
         const std::string title = (o.file_given && o.file != "-" ? base_name(o.file) : "standard input") +
-                                  ": " + std::to_string(points.size()) +
-                                  (points.size() == 1 ? " control point" : " control points") +
+                                  ": " + std::to_string(n) + (n == 1 ? " control point" : " control points") +
+                                  (curves.size() > 1 ? " in " + std::to_string(curves.size()) + " curves" : "") +
                                   (o.exact ? ", exact" : "");
         std::string error;
         if (!write_file(o.svg, svg_picture(title, panels), error)) {
@@ -371,15 +379,23 @@ int main(int argc, char** argv) {
         return exit_bad_input;
     }
 
-    std::vector<std::array<double, 2>> doubles(input.points.size());
-    for (std::size_t i = 0; i < doubles.size(); ++i) {
-        doubles[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
-        if (!o.exact && !(std::isfinite(doubles[i][0]) && std::isfinite(doubles[i][1]))) {
-            complain(source + "line " + std::to_string(input.lines[i]) +
-                     ": a coordinate is too large for double precision; try --exact");
-            return exit_bad_input;
+    // The curves, one after the other as the file has them, exactly and in double.
+    curve_list<mpq_class> exact;
+    curve_list<double> doubles;
+    std::size_t i = 0;
+    for (const std::size_t size : input.curve_sizes) {
+        exact.emplace_back();
+        doubles.emplace_back();
+        for (const std::size_t end = i + size; i < end; ++i) {
+            exact.back().push_back(input.points[i]);
+            doubles.back().push_back({to_double(input.points[i][0]), to_double(input.points[i][1])});
+            if (!o.exact && !(std::isfinite(doubles.back().back()[0]) && std::isfinite(doubles.back().back()[1]))) {
+                complain(source + "line " + std::to_string(input.lines[i]) +
+                         ": a coordinate is too large for double precision; try --exact");
+                return exit_bad_input;
+            }
         }
     }
     const run_time_scheme* chosen = run_time(o) ? &custom : nullptr;
-    return o.exact ? run(o, chosen, input.points, doubles) : run(o, chosen, doubles, doubles);
+    return o.exact ? run(o, chosen, exact, doubles) : run(o, chosen, doubles, doubles);
 }

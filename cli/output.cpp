@@ -82,6 +82,7 @@ std::string text_output(const std::vector<scheme_report>& reports) {
         if (!r.tension.empty()) out += " (tension " + r.tension + ")";
         if (!r.mask.empty()) out += " (mask " + joined(r.mask, ", ") + ")";
         out += ": " + std::to_string(r.n) + (r.n == 1 ? " control point" : " control points") +
+               (r.curves > 1 ? " in " + std::to_string(r.curves) + " curves" : std::string()) +
                (r.exact ? ", exact rational arithmetic\n" : ", double precision\n");
 
         // Rows of name, value and (exact mode) the nearest double; the double comes first
@@ -154,8 +155,8 @@ std::string json_output(const std::vector<scheme_report>& reports) {
         out += "{\"scheme\": " + json_string(r.scheme);
         if (!r.tension.empty()) out += ", \"tension\": \"" + r.tension + "\"";
         if (!r.mask.empty()) out += ", \"mask\": [" + joined(weights, ", ") + "]";
-        out += ", \"n\": " + std::to_string(r.n) + ", \"exact\": " + (r.exact ? "true" : "false") +
-               ", \"degree\": " + std::to_string(r.degree) +
+        out += ", \"n\": " + std::to_string(r.n) + ", \"curves\": " + std::to_string(r.curves) +
+               ", \"exact\": " + (r.exact ? "true" : "false") + ", \"degree\": " + std::to_string(r.degree) +
                ", \"area\": " + json_value(r.area, r.exact);
         if (r.has_centroid)
             out += ", \"centroid\": [" + json_value(r.centroid[0], r.exact) + ", " +

@@ -75,12 +75,15 @@ std::string number_problem(number_error e, std::string_view text) {
 bool parse_points(std::string_view text, point_list& out, std::string& error) {
     out.points.clear();
     out.lines.clear();
+    out.curve_sizes.clear();
     // Some editors start UTF-8 files with a byte-order mark; it is no part of the first line.
     constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
     if (text.substr(0, byte_order_mark.size()) == byte_order_mark) text.remove_prefix(byte_order_mark.size());
     std::vector<std::string_view> fields;
     long line_number = 0;
     std::size_t pos = 0;
+    std::size_t curve_start = 0;  // the index of the first point of the current curve
+    long open_separator = 0;      // the line of a separator not yet followed by a point, or 0
     while (pos < text.size()) {
         std::size_t end = text.find('\n', pos);
         if (end == std::string_view::npos) end = text.size();
@@ -90,6 +93,22 @@ bool parse_points(std::string_view text, point_list& out, std::string& error) {
         if (line.empty() || line.front() == '#') continue;
 
         const std::string prefix = "line " + std::to_string(line_number) + ": ";
+        if (line == curve_separator) {
+            const std::string separator = quoted(curve_separator);
+            if (out.points.empty()) {
+                error = prefix + separator + " before the first point (a separator goes between two curves)";
+                return false;
+            }
+            if (open_separator != 0) {
+                error = prefix + separator + " with no point since the one on line " +
+                        std::to_string(open_separator) + " (a curve needs at least one point)";
+                return false;
+            }
+            out.curve_sizes.push_back(out.points.size() - curve_start);
+            curve_start = out.points.size();
+            open_separator = line_number;
+            continue;
+        }
         if (!split_fields(line, fields)) {
             error = prefix + "expected two numbers, got " + quoted(line);
             return false;
@@ -120,6 +139,7 @@ bool parse_points(std::string_view text, point_list& out, std::string& error) {
         }
         out.points.push_back(std::move(point));
         out.lines.push_back(line_number);
+        open_separator = 0;
     }
     if (out.points.empty()) {
         error = line_number == 0 ? "no points: the input is empty"
@@ -128,6 +148,12 @@ bool parse_points(std::string_view text, point_list& out, std::string& error) {
                                        " blank or comments";
         return false;
     }
+    if (open_separator != 0) {
+        error = "line " + std::to_string(open_separator) + ": " + quoted(curve_separator) +
+                " after the last point (a separator goes between two curves)";
+        return false;
+    }
+    out.curve_sizes.push_back(out.points.size() - curve_start);
     return true;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // Reading control points: one point per line, two numbers separated by white
-// space or a comma; blank lines and lines starting with '#' are skipped.
+// space or a comma; blank lines and lines starting with '#' are skipped. A line holding only
+// "---" separates one curve from the next.
 
 #include "number.hpp"
 
 #include <gmpxx.h>
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,12 +16,19 @@
 namespace submoments_cli {
 
 struct point_list {
-    std::vector<std::array<mpq_class, 2>> points;  ///< exact, as written
+    std::vector<std::array<mpq_class, 2>> points;  ///< exact, as written, of all curves in order
     std::vector<long> lines;                       ///< 1-based line number of each point
+    /// The number of points of each curve, in order: each at least 1, together points.size().
+    std::vector<std::size_t> curve_sizes;
 };
 
-/// Parses the whole text; a UTF-8 byte-order mark at its very start is skipped. On failure returns false and sets `error` to a one-line message
-/// starting with "line N: " (or "no points ..." when there is none), without the source name.
+/// The line that separates two curves (after trimming white space).
+inline constexpr std::string_view curve_separator = "---";
+
+/// Parses the whole text; a UTF-8 byte-order mark at its very start is skipped. On failure
+/// returns false and sets `error` to a one-line message starting with "line N: " (or
+/// "no points ..." when there is none), without the source name. A separator before the first
+/// point, after the last, or right after another (a curve without points) is an error.
 bool parse_points(std::string_view text, point_list& out, std::string& error);
 
 /// Reads a file ("-" is standard input) into `text`; on failure sets `error` to

@@ -49,9 +49,11 @@ struct view {
     double y(double wy) const { return sy - (wy - cy) * scale; }
 };
 
-bool all_finite(const std::vector<std::array<double, 2>>& pts) {
-    return std::all_of(pts.begin(), pts.end(),
-                       [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
+bool all_finite(const curve_list<double>& curves) {
+    return std::all_of(curves.begin(), curves.end(), [](const auto& pts) {
+        return std::all_of(pts.begin(), pts.end(),
+                           [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
+    });
 }
 
 std::string point_list(const std::vector<std::array<double, 2>>& pts, const view& v) {
@@ -63,6 +65,18 @@ std::string point_list(const std::vector<std::array<double, 2>>& pts, const view
     return s;
 }
 
+// One closed subpath per curve: "M x,y L x,y x,y ... Z M ...".
+std::string path_data(const curve_list<double>& curves, const view& v) {
+    std::string d;
+    for (const auto& pts : curves) {
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            d += std::string(d.empty() ? "" : " ") + (i == 0 ? "M " : i == 1 ? "L " : "") + num(v.x(pts[i][0])) +
+                 "," + num(v.y(pts[i][1]));
+        if (!pts.empty()) d += " Z";
+    }
+    return d;
+}
+
 constexpr double axis_overshoot = 1.3;  // axes a little longer than the ellipse
 
 // What a panel shows, in world coordinates: polygon, curve and the drawn axes.
@@ -71,8 +85,9 @@ box content_box(const panel& pn) {
     const double cx = axes.cx, cy = axes.cy;
     const double ux = std::cos(axes.angle), uy = std::sin(axes.angle);
     box b;
-    for (const auto& p : pn.control) b.add(p[0], p[1]);
-    for (const auto& p : pn.curve) b.add(p[0], p[1]);
+    for (const auto* curves : {&pn.control, &pn.curve})
+        for (const auto& pts : *curves)
+            for (const auto& p : pts) b.add(p[0], p[1]);
     if (axes.valid) {
         for (double s : {-axis_overshoot, axis_overshoot}) {
             b.add(cx + s * axes.major * ux, cy + s * axes.major * uy);
@@ -114,15 +129,17 @@ void draw_panel(std::string& out, const panel& pn, double left, double top, doub
         v.sx = left + cell_width / 2;
         v.sy = top + plot_height / 2 + 4;
 
-        out += "<polygon class=\"limit-curve\" points=\"" + point_list(pn.curve, v) +
-               "\" fill=\"" + fill_color + "\" stroke=\"" + curve_color +
+        // The region: every limit curve, filled together by their winding.
+        out += "<path class=\"limit-curve\" d=\"" + path_data(pn.curve, v) + "\" fill=\"" + fill_color +
+               "\" fill-rule=\"nonzero\" stroke=\"" + curve_color +
                "\" stroke-width=\"2\" stroke-linejoin=\"round\"/>\n";
-        out += "<polygon class=\"control-polygon\" points=\"" + point_list(pn.control, v) +
-               "\" fill=\"none\" stroke=\"" + polygon_color +
-               "\" stroke-width=\"1\" stroke-dasharray=\"5 3\"/>\n";
-        for (const auto& p : pn.control)
-            out += "<circle class=\"control-point\" cx=\"" + num(v.x(p[0])) + "\" cy=\"" +
-                   num(v.y(p[1])) + "\" r=\"2.5\" fill=\"" + polygon_color + "\"/>\n";
+        for (const auto& c : pn.control)
+            out += "<polygon class=\"control-polygon\" points=\"" + point_list(c, v) + "\" fill=\"none\" stroke=\"" +
+                   polygon_color + "\" stroke-width=\"1\" stroke-dasharray=\"5 3\"/>\n";
+        for (const auto& c : pn.control)
+            for (const auto& p : c)
+                out += "<circle class=\"control-point\" cx=\"" + num(v.x(p[0])) + "\" cy=\"" +
+                       num(v.y(p[1])) + "\" r=\"2.5\" fill=\"" + polygon_color + "\"/>\n";
         if (axes.valid) {
             const double deg = -axes.angle * 180 / 3.14159265358979323846;  // y is flipped
             out += "<ellipse class=\"inertia-ellipse\" cx=\"" + num(v.x(ax)) + "\" cy=\"" +

@@ -95,6 +95,12 @@ int trace_command(int argc, char** argv) {
         complain(source + error);
         return exit_bad_input;
     }
+    // The library would take several curves, but the trace follows and draws one.
+    if (input.curve_sizes.size() > 1) {
+        complain(source + "trace follows one curve, and the input has " + std::to_string(input.curve_sizes.size()) +
+                 " curves (separated by \"" + std::string(curve_separator) + "\" lines)");
+        return exit_bad_input;
+    }
 
     if (o.symbolic) {
         const auto f = submoments::moments_in_tension(o.family, input.points, 1);

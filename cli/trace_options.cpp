@@ -186,7 +186,8 @@ std::string trace_usage() {
            "(0,0),(2,0),(2,1),(1/3,1/4),(0,1) when none is given; \"-\" is standard input)\n"
            "move as the tension w of a family of schemes changes. Each tension is solved\n"
            "when the command runs, to degree 1; a tension at which the algebra gives no\n"
-           "scheme is skipped, and said so on standard error.\n"
+           "scheme is skipped, and said so on standard error. FILE holds one curve: a file\n"
+           "of several (separated by --- lines) is refused.\n"
            "\n" +
            option_help("--scheme FAMILY", "one of " + family_names()) +
            option_help("--range LO,HI", "the tensions traced, LO < w < HI (default: the family's, below)") +

@@ -3,7 +3,7 @@
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
 CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time, trace,
-shape_and_extrusion.
+shape_and_extrusion, holes.
 """
 import json
 import math
@@ -164,9 +164,9 @@ def check_json():
                 raw, central = moment_keys(degree)
                 tension = ["tension"] if scheme in TENSIONS else []
                 shape = NU_KEYS + ["hu"] if degree >= 3 else []
-                keys = ["scheme"] + tension + ["n", "exact", "degree", "area", "centroid"] + raw + central + shape
+                keys = ["scheme"] + tension + ["n", "curves", "exact", "degree", "area", "centroid"] + raw + central + shape
                 check(list(obj) == keys, f"{args}: keys {list(obj)} != {keys}")
-                check(obj["scheme"] == scheme and obj["n"] == 5 and obj["degree"] == degree
+                check(obj["scheme"] == scheme and obj["n"] == 5 and obj["curves"] == 1 and obj["degree"] == degree
                       and obj["exact"] == bool(mode) and obj.get("tension") == TENSIONS.get(scheme),
                       f"{args}: header {obj}")
                 values = [obj["area"]] + obj["centroid"] + [obj[k] for k in raw + central]
@@ -330,7 +330,18 @@ def points_of(element):
     return [tuple(map(float, p.split(","))) for p in element.get("points").split()]
 
 
-def check_svg_file(path, schemes, control, exact_objs):
+def subpaths_of(element):
+    """The closed subpaths "M x,y L x,y x,y ... Z" of a path, each as its points."""
+    d = element.get("d") or ""
+    parts = [part for part in d.split("Z") if part.strip()]
+    check(d.count("M") == d.count("Z") == len(parts), f"path data not of closed subpaths: {d[:80]!r}")
+    return [[tuple(map(float, t.split(","))) for t in part.replace("M", " ").replace("L", " ").split()]
+            for part in parts]
+
+
+def check_svg_file(path, schemes, curves, exact_objs):
+    """The picture of `schemes` for the region of `curves` (each a list of control points)."""
+    control = curves[0]
     root = ET.parse(path).getroot()  # well-formed XML
     check(root.tag == SVG_NS + "svg", f"root element {root.tag}")
     panels = [g for g in root.iter(SVG_NS + "g") if g.get("class") == "panel"]
@@ -343,8 +354,13 @@ def check_svg_file(path, schemes, control, exact_objs):
                 by_class.setdefault(c, []).append(e)
         curve = by_class.get("limit-curve", [])
         polygon = by_class.get("control-polygon", [])
-        check(len(curve) == 1 and len(points_of(curve[0])) >= 200, f"{name}: limit curve")
-        check(len(polygon) == 1 and len(points_of(polygon[0])) == len(control), f"{name}: control polygon")
+        # One path for the region, one subpath per curve, filled by the winding.
+        check(len(curve) == 1 and curve[0].tag == SVG_NS + "path" and curve[0].get("fill-rule") == "nonzero",
+              f"{name}: limit curve")
+        subpaths = subpaths_of(curve[0]) if curve else []
+        check(len(subpaths) == len(curves) and all(len(p) >= 200 for p in subpaths),
+              f"{name}: {len(subpaths)} subpaths of {[len(p) for p in subpaths]} points for {len(curves)} curves")
+        check([len(points_of(p)) for p in polygon] == [len(c) for c in curves], f"{name}: control polygons")
         check(len(by_class.get("centroid", [])) == 1, f"{name}: centroid")
         check(len(by_class.get("principal-axis", [])) == 2, f"{name}: principal axes")
         check(len(by_class.get("inertia-ellipse", [])) == 1, f"{name}: ellipse")
@@ -383,12 +399,12 @@ def check_svg():
     code, out, err = run(["--exact", "--svg", path], WHALE)
     check(code == 0 and err == "", f"--svg: exit {code}, {err!r}")
     check("area" in out, "--svg still prints the table")
-    check_svg_file(path, SCHEMES, control, exact_objs)
+    check_svg_file(path, SCHEMES, [control], exact_objs)
     for scheme in ("cubic-bspline", "six-point"):
         path = os.path.join(WORK, f"whale-{scheme}.svg")
         code, out, err = run(["--scheme", scheme, "--json", "--svg", path], WHALE)
         check(code == 0, f"--svg {scheme}: exit {code}")
-        check_svg_file(path, [scheme], control, [o for o in exact_objs if o["scheme"] == scheme])
+        check_svg_file(path, [scheme], [control], [o for o in exact_objs if o["scheme"] == scheme])
     # A zero-area curve still gives a well-formed picture, without centroid.
     path = os.path.join(WORK, "flat.svg")
     code, out, err = run(["--svg", path], "0 0\n1 0\n3 0\n")
@@ -479,7 +495,7 @@ def check_close(name, got, want):
     check(list(got) == list(want), f"{name}: keys {list(got)} != {list(want)}")
     area = abs(want["area"])
     for key in want:
-        if key in LABELS or key in ("n", "exact", "degree"):
+        if key in LABELS or key in ("n", "curves", "exact", "degree"):
             check(got[key] == want[key], f"{name}: {key} {got[key]!r} != {want[key]!r}")
             continue
         pairs = zip(got[key], want[key]) if isinstance(want[key], list) else [(got[key], want[key])]
@@ -556,7 +572,7 @@ def check_run_time():
         objs = run_json(["--exact"] + args, WHALE)
         code, out, err = run(args + ["--degree", "0", "--svg", path], WHALE)
         check(code == 0 and err == "", f"--svg {args}: exit {code}, {err!r}")
-        check_svg_file(path, [objs[0]["scheme"]], control, objs)
+        check_svg_file(path, [objs[0]["scheme"]], [control], objs)
         text = open(path, encoding="utf-8").read()
         check(label in text, f"--svg {args}: no {label!r} in the picture")
     check("<title>mine: mask 1/4, 3/4, 3/4, 1/4</title>" in text, "the picture names the mask")
@@ -713,10 +729,161 @@ def check_shape_and_extrusion():
         check(code == 2 and out == "" and "--extrude" in err and err.count("\n") == 1, f"--extrude {bad}: {code} {err!r}")
 
 
+# ---------------------------------------------------------------------------
+OUTER = "0 0\n4 0\n4 4\n0 4\n"  # [0, 4]^2, counter-clockwise
+HOLE = "1 1\n1 2\n2 2\n2 1\n"   # [1, 2]^2, clockwise
+ISLAND = "3 0\n4 0\n7/2 1\n"    # a triangle beside the whale, counter-clockwise
+
+
+def rectangle_moments(x0, y0, x1, y1):
+    """m_pq (p + q <= 3) of [x0, x1] x [y0, y1]: the integral of x^p over [x0, x1] times that of y^q."""
+    def integral(a, b, k):
+        return (F(b) ** (k + 1) - F(a) ** (k + 1)) / (k + 1)
+    return {f"m{d - q}{q}": integral(x0, x1, d - q) * integral(y0, y1, q) for d in range(4) for q in range(d + 1)}
+
+
+def central_from_raw(m):
+    """mu_pq (2 <= p + q <= 3) from the raw moments, by the binomial theorem about the centroid."""
+    cx, cy = m["m10"] / m["m00"], m["m01"] / m["m00"]
+    mu = {}
+    for d in (2, 3):
+        for q in range(d + 1):
+            p = d - q
+            mu[f"mu{p}{q}"] = sum(math.comb(p, i) * math.comb(q, j) * (-cx) ** (p - i) * (-cy) ** (q - j)
+                                  * m[f"m{i}{j}"] for i in range(p + 1) for j in range(q + 1))
+    return (cx, cy), mu
+
+
+def check_holes():
+    """Several curves in one file, separated by "---": one region, each curve with its winding."""
+    os.makedirs(WORK, exist_ok=True)
+
+    def write(name, text):
+        path = os.path.join(WORK, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    # The square [0, 4]^2 with the hole [1, 2]^2 under the linear scheme (the polygons
+    # themselves): the rectangles' moments subtracted.
+    both = write("square-with-hole.txt", "# outer\n" + OUTER + "---\n# hole\n" + HOLE)
+    outer, hole = rectangle_moments(0, 0, 4, 4), rectangle_moments(1, 1, 2, 2)
+    m = {k: outer[k] - hole[k] for k in outer}
+    check(m["m00"] == 15, f"the test's own area {m['m00']}")
+    (cx, cy), mu = central_from_raw(m)
+    obj = one(["--exact", "--scheme", "linear", "--degree", "3", "--extrude", "0,2", both], "")
+    check(obj["n"] == 8 and obj["curves"] == 2, f"square with hole: n {obj['n']}, curves {obj['curves']}")
+    check(F(obj["area"]) == 15 and [F(c) for c in obj["centroid"]] == [cx, cy],
+          f"square with hole: area {obj['area']}, centroid {obj['centroid']}, want 15, ({cx}, {cy})")
+    for key, value in list(m.items()) + list(mu.items()):
+        check(F(obj[key]) == value, f"square with hole: {key} {obj[key]} != {value}")
+    check(F(obj["nu20"]) == mu["mu20"] / 15**2 and F(obj["nu11"]) == mu["mu11"] / 15**2
+          and F(obj["hu"][0]) == (mu["mu20"] + mu["mu02"]) / 15**2, f"square with hole: nu, hu {obj}")
+    # The prism over [0, 2]: I_xx = h mu02 + A h^3 / 12, the product -h mu11, I_zz = h (mu20 + mu02).
+    e = obj.get("extruded") or {}
+    h = 2
+    inertia = [[h * mu["mu02"] + 15 * F(h**3, 12), -h * mu["mu11"], 0],
+               [-h * mu["mu11"], h * mu["mu20"] + 15 * F(h**3, 12), 0],
+               [0, 0, h * (mu["mu20"] + mu["mu02"])]]
+    check(e and F(e["mass"]) == 30 and [F(c) for c in e["center"]] == [cx, cy, 1]
+          and [[F(v) for v in row] for row in e["inertia"]] == inertia, f"square with hole, prism: {e}")
+    # The example file is the same region; the table names the curves, a single curve's does not.
+    example = one(["--exact", "--scheme", "linear", "--degree", "3", "--extrude", "0,2",
+                   os.path.join(EXAMPLES, "square-with-hole.txt")], "")
+    check(example == obj, f"square-with-hole.txt: {example} != {obj}")
+    code, out, err = run(["--exact", "--scheme", "linear", both])
+    check(code == 0 and out.startswith("linear: 8 control points in 2 curves, exact rational arithmetic\n"),
+          f"table of two curves: {out!r}")
+    code, out, err = run(["--scheme", "linear"], OUTER)
+    check(code == 0 and out.startswith("linear: 4 control points, double precision\n"), f"table of one curve: {out!r}")
+
+    # Every scheme, built in or solved at run time: the region's moments are the sum of the
+    # curves' moments, each curve in a file of its own, as written (a clockwise hole, or two
+    # counter-clockwise curves).
+    pairs = [("square with hole", OUTER, HOLE), ("whale and island", WHALE, ISLAND)]
+    schemes = [["--scheme", s, "--degree", "2" if s == "six-point" else "3"] for s in SCHEMES]
+    schemes += [["--scheme", "four-point", "--tension", "1/10", "--degree", "3"],
+                ["--mask", "1/4,3/4,3/4,1/4", "--degree", "3"]]
+    for name, first, second in pairs:
+        files = [write("first.txt", first), write("second.txt", second), write("both.txt", first + "---\n" + second)]
+        for args in schemes:
+            a, b, ab = (one(["--exact"] + args + [f], "") for f in files)
+            raw, central = moment_keys(int(args[-1]))
+            for key in raw:
+                check(F(ab[key]) == F(a[key]) + F(b[key]),
+                      f"{name}, {args}: {key} {ab[key]} != {a[key]} + {b[key]}")
+            area = F(ab["m00"])
+            check(ab["curves"] == 2 and ab["n"] == a["n"] + b["n"]
+                  and [F(c) for c in ab["centroid"]] == [F(ab["m10"]) / area, F(ab["m01"]) / area],
+                  f"{name}, {args}: {ab}")
+            d = one(args + [files[2]], "")
+            check(d["curves"] == 2 and abs(d["area"] - float(area)) <= 1e-13 * abs(float(area))
+                  and all(abs(x - float(F(y))) <= 1e-13 * 4 for x, y in zip(d["centroid"], ab["centroid"])),
+                  f"{name}, {args}: double {d['area']}, {d['centroid']} against exact {float(area)}")
+    # Descriptors and a prism of several curves with a scheme solved at run time.
+    obj = one(["--exact", "--mask", "1/4,3/4,3/4,1/4", "--degree", "3", "--extrude", "-1,1", both], "")
+    area = F(obj["area"])
+    check(F(obj["nu20"]) == F(obj["mu20"]) / area**2 and F(obj["extruded"]["mass"]) == 2 * area,
+          f"--mask, two curves: nu20 {obj['nu20']}, mass {obj['extruded']}")
+
+    # The picture: per panel one path with a subpath per curve, filled by the nonzero rule; the
+    # hole runs the other way round on the screen too.
+    path = os.path.join(WORK, "square-with-hole.svg")
+    code, out, err = run(["--exact", "--svg", path, both])
+    check(code == 0 and err == "", f"--svg, two curves: exit {code}, {err!r}")
+    curves = [[(float(F(x)), float(F(y))) for x, y in (l.split() for l in c.splitlines())] for c in (OUTER, HOLE)]
+    check_svg_file(path, SCHEMES, curves, run_json(["--exact", both]))
+    root = ET.parse(path).getroot()
+    title = next(e for e in root.iter() if e.get("class") == "title")
+    check(title.text == "square-with-hole.txt: 8 control points in 2 curves, exact", f"title {title.text!r}")
+
+    def signed_area(points):
+        return sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1])) / 2
+    for e in root.iter(SVG_NS + "path"):
+        if e.get("class") == "limit-curve":
+            a, b = (signed_area(p) for p in subpaths_of(e))
+            check(a * b < 0 and abs(b) < abs(a), f"limit curves: signed areas {a}, {b} on the screen")
+
+    # A separator before the first point, two in a row, one after the last: exit 2, one line.
+    svg = os.path.join(WORK, "holes-bad.svg")
+    for stdin, message in [
+        ("---\n" + OUTER, 'line 1: "---" before the first point (a separator goes between two curves)'),
+        ("# c\n  ---  \n" + OUTER, 'line 2: "---" before the first point (a separator goes between two curves)'),
+        ("---\n", 'line 1: "---" before the first point (a separator goes between two curves)'),
+        (OUTER + "---\n\n# c\n\t---\n" + HOLE,
+         'line 8: "---" with no point since the one on line 5 (a curve needs at least one point)'),
+        (OUTER + "---\n# the end\n\n", 'line 5: "---" after the last point (a separator goes between two curves)'),
+        (OUTER + "----\n" + HOLE, 'line 5: expected two numbers, got one: "----"'),
+    ]:
+        for args in ([], ["--svg", svg, "--scheme", "chaikin", "--json"]):
+            if os.path.exists(svg):
+                os.remove(svg)
+            code, out, err = run(args, stdin)
+            check(code == 2 and out == "" and err == f"submoments: {message}\n",
+                  f"{stdin!r}: exit {code}, stdout {out!r}, stderr {err!r}, want {message!r}")
+            check(not os.path.exists(svg), f"{stdin!r}: an SVG was written despite the error")
+    bad = write("trailing-separator.txt", OUTER + "---\n")
+    code, out, err = run([bad])
+    check(code == 2 and err == f'submoments: {bad}, line 5: "---" after the last point '
+                               '(a separator goes between two curves)\n', f"file message: {err!r}")
+
+    # The trace follows one curve: several are refused, and its --help says so.
+    for args in ([], ["--symbolic"]):
+        code, out, err = run(["trace", "--scheme", "four-point"] + args + [both])
+        check(code == 2 and out == "" and err == f"submoments: {both}, trace follows one curve, and the input "
+                                                  'has 2 curves (separated by "---" lines)\n',
+              f"trace {args} of two curves: exit {code}, {out!r}, {err!r}")
+    code, out, err = run(["trace", "--help"])
+    check(code == 0 and "of several (separated by --- lines) is refused" in " ".join(out.split()), "trace --help")
+    code, out, err = run(["--help"])
+    words = " ".join(out.split())
+    check(code == 0 and "A line holding only --- ends one curve" in words and "hole" in words, "--help on curves")
+
+
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
           "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
           "overflow": check_overflow, "run_time": check_run_time, "trace": check_trace,
-          "shape_and_extrusion": check_shape_and_extrusion}
+          "shape_and_extrusion": check_shape_and_extrusion, "holes": check_holes}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:
