@@ -1,10 +1,11 @@
 // The submoments command: moments of the region bounded by closed subdivision curves (a built-in
 // scheme, a family at another tension, or a mask of your own), read from a point file, printed
 // as a table or JSON, optionally drawn as SVG. `submoments trace ...` is the subcommand of
-// trace_command.hpp.
+// trace_command.hpp, `submoments edit ...` that of edit_command.hpp.
 
 #include "analysis.hpp"
 #include "command_status.hpp"
+#include "edit_command.hpp"
 #include "number.hpp"
 #include "option_values.hpp"
 #include "output.hpp"
@@ -78,6 +79,7 @@ std::string usage() {
     return "usage: submoments [--scheme NAME|all] [--tension W] [--mask LIST [--name NAME]]\n"
            "                  [--degree D] [--exact] [--json] [--svg FILE] [--extrude Z0,Z1] [FILE]\n"
            "       submoments trace --scheme FAMILY ... (see submoments trace --help)\n"
+           "       submoments edit --drag K:X,Y ... (see submoments edit --help)\n"
            "\n"
            "Area, centroid and moments of the region enclosed by the closed subdivision curves\n"
            "whose control points are read from FILE (or standard input, also as \"-\").\n"
@@ -343,6 +345,7 @@ int run(const options& o, const run_time_scheme* custom, const curve_list<T>& cu
 
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "trace") == 0) return trace_command(argc - 1, argv + 1);
+    if (argc > 1 && std::strcmp(argv[1], "edit") == 0) return edit_command(argc - 1, argv + 1);
     options o;
     std::string error;
     if (!parse_options(argc, argv, o, error)) {

@@ -23,7 +23,7 @@ if(NOT Python3_Interpreter_FOUND)
   message(WARNING "python3 not found: the tests that run the submoments command are skipped")
   return()
 endif()
-foreach(_check paper_values json exact_and_double bad_input svg overflow run_time trace shape_and_extrusion holes)
+foreach(_check paper_values json exact_and_double bad_input svg overflow run_time trace shape_and_extrusion holes edit)
   add_test(NAME cli.command.${_check}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_command.py ${_check}
                    $<TARGET_FILE:submoments-cli> ${PROJECT_SOURCE_DIR}/cli/examples

@@ -3,7 +3,7 @@
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR
 CHECK is one of paper_values, json, exact_and_double, bad_input, svg, overflow, run_time, trace,
-shape_and_extrusion, holes.
+shape_and_extrusion, holes, edit.
 """
 import json
 import math
@@ -880,10 +880,199 @@ def check_holes():
     check(code == 0 and "A line holding only --- ends one curve" in words and "hole" in words, "--help on curves")
 
 
+# ---------------------------------------------------------------------------
+def points_in(text):
+    """The points of a point file, exactly (the command's output: "x y" per line)."""
+    return [tuple(F(v) for v in line.split()) for line in text.splitlines() if line.strip()]
+
+
+SIGNIFICANT = re.compile(r"-?(\d+)(?:\.(\d+))?(?:e[-+]\d+)?")
+
+
+def check_edit():
+    """submoments edit: the returned points, evaluated exactly by the command itself, have the
+    kept moments of the curve before the drag."""
+    os.makedirs(WORK, exist_ok=True)
+    whale_file = os.path.join(EXAMPLES, "whale.txt")
+    star_file = os.path.join(EXAMPLES, "star.txt")
+    star = open(star_file).read()
+    everything = ["area", "centroid", "second-moments"]
+    cases = [  # curve, its file and text, the drags (K, X, Y), --keep (None: the default, everything)
+        ("whale", whale_file, WHALE, [(3, "0.6", "0.5")], None),
+        ("star", star_file, star, [(0, "0", "1.3")], None),
+        ("star", star_file, star, [(0, "0", "1.2"), (4, "-0.7", "-0.9")], None),
+        ("whale", whale_file, WHALE, [(2, "2.2", "1.1")], "area,centroid"),
+        ("star", star_file, star, [(5, "0.1", "-0.6")], "second-moments"),
+    ]
+    for name, path, text, drags, keep in cases:
+        kept = keep.split(",") if keep else everything
+        for scheme in ("cubic-bspline", "four-point"):
+            args = ["edit", "--scheme", scheme] + [a for k, x, y in drags for a in ("--drag", f"{k}:{x},{y}")]
+            args += ["--keep", keep] if keep else []
+            label = f"{name}: {' '.join(args)}"
+            code, out, err = run(args + [path])
+            check(code == 0 and err == "", f"{label}: exit {code}, stderr {err!r}")
+            if code != 0:
+                continue
+            before = [(F(x), F(y)) for x, y in (l.split() for l in text.splitlines() if l and l[0] != "#")]
+            after = points_in(out)
+            check(len(after) == len(before), f"{label}: {len(after)} points, want {len(before)}")
+            # Two numbers per line, at most 17 significant digits each: a double, in full.
+            for line in out.splitlines():
+                fields = line.split()
+                digits = [SIGNIFICANT.fullmatch(v) for v in fields]
+                check(len(fields) == 2 and all(d and len((d[1] + (d[2] or "")).strip("0")) <= 17 for d in digits),
+                      f"{label}: line {line!r}")
+            for k, x, y in drags:
+                check(after[k] == (F(x), F(y)), f"{label}: point {k} at {after[k]}, want ({x}, {y})")
+            dragged = {k for k, _, _ in drags}
+            free = [i for i in range(len(before)) if i not in dragged]
+            moved = max(max(abs(after[i][0] - before[i][0]), abs(after[i][1] - before[i][1])) for i in free)
+            check(moved > F(1, 1000), f"{label}: the free points did not move ({float(moved)})")
+
+            # The exact moments of the returned points, against those of the curve before: the
+            # area relative to itself, the centroid to the curve's size sqrt|area|, the central
+            # second moments to area^2 (preserve_moments' promise).
+            want = one(["--exact", "--scheme", scheme], text)
+            got = one(["--exact", "--scheme", scheme], out)
+            area = F(want["area"])
+            size = math.sqrt(abs(float(area)))
+
+            def close(what, a, b, scale):
+                check(abs(float(a - b)) <= 1e-12 * scale, f"{label}: {what} {float(a)!r}, want {float(b)!r}")
+            if "area" in kept:
+                close("area", F(got["area"]), area, abs(float(area)))
+            if "centroid" in kept:
+                for i in range(2):
+                    close("centroid", F(got["centroid"][i]), F(want["centroid"][i]), size)
+            if "second-moments" in kept:
+                for key in ("mu20", "mu11", "mu02"):
+                    close(key, F(got[key]), F(want[key]), float(area) ** 2)
+            else:  # what is not kept changes
+                check(abs(float(F(got["mu20"]) - F(want["mu20"]))) > 1e-6, f"{label}: mu20 kept, unasked")
+            if "area" not in kept:
+                check(abs(float(F(got["area"]) - area)) > 1e-6, f"{label}: the area kept, unasked")
+
+            # The JSON form: the same points, the drags, the quantities before and after.
+            code, js, err = run(args + ["--json", path])
+            check(code == 0 and err == "" and js.count("\n") == 1, f"{label} --json: exit {code}, {err!r}")
+            obj = json.loads(js)
+            check(list(obj) == ["scheme", "keep", "status", "n", "drags", "points", "before", "dragged", "after"],
+                  f"{label} --json: keys {list(obj)}")
+            check(obj["scheme"] == scheme and obj["keep"] == kept and obj["status"] == "ok"
+                  and obj["n"] == len(before), f"{label} --json: header {obj}")
+            check([tuple(p) for p in obj["points"]] == [tuple(float(v) for v in p) for p in after],
+                  f"{label} --json: the points differ from the text form")
+            check([d["index"] for d in obj["drags"]] == [k for k, _, _ in drags]
+                  and all(d["to"] == [float(x), float(y)] and d["from"] == [float(c) for c in before[k]]
+                          for d, (k, x, y) in zip(obj["drags"], drags)), f"{label} --json: drags {obj['drags']}")
+            b, a = obj["before"], obj["after"]
+            check(list(b) == ["area", "centroid", "mu20", "mu11", "mu02", "principal_angle"], f"{label}: {b}")
+            check(abs(b["area"] - float(area)) <= 1e-12 * abs(float(area))
+                  and abs(b["mu20"] - float(F(want["mu20"]))) <= 1e-12 * float(area) ** 2, f"{label}: before {b}")
+            check(abs(a["area"] - float(F(got["area"]))) <= 1e-12 * abs(float(area)), f"{label}: after {a}")
+            if "area" in kept:
+                check(abs(a["area"] - b["area"]) <= 1e-12 * abs(b["area"]), f"{label}: after {a}, before {b}")
+            if "centroid" in kept:
+                check(all(abs(a["centroid"][i] - b["centroid"][i]) <= 1e-12 * size for i in range(2)),
+                      f"{label}: centroid after {a['centroid']}, before {b['centroid']}")
+            if "second-moments" in kept and name == "whale":  # the star's axes are any (mu20 = mu02)
+                check(abs(a["principal_angle"] - b["principal_angle"]) <= 1e-9, f"{label}: axes {a}, {b}")
+            check(obj["dragged"] is not None and obj["dragged"]["area"] != b["area"],
+                  f"{label}: dragged {obj['dragged']}")
+
+    # The whale is the default curve; the output is a point file for the command itself.
+    code, default, err = run(["edit", "--drag", "3:0.6,0.5"])
+    code2, from_file, err2 = run(["edit", "--drag", "3:0.6,0.5", whale_file])
+    check(code == 0 and code2 == 0 and default == from_file, f"edit without a file: {default!r} vs {from_file!r}")
+    code, out, err = run(["--scheme", "cubic-bspline"], default)
+    check(code == 0 and err == "" and out.startswith("cubic-bspline: 5 control points"), f"piped: {out!r} {err!r}")
+
+    # The picture: well-formed, both curves and polygons, the drag, the centroids, both axes.
+    svg = os.path.join(WORK, "edit-whale.svg")
+    for keep in (None, "area,centroid"):
+        if os.path.exists(svg):
+            os.remove(svg)
+        args = ["edit", "--drag", "3:0.6,0.5", "--svg", svg] + (["--keep", keep] if keep else [])
+        code, out, err = run(args)
+        check(code == 0 and err == "" and (keep or out == default), f"{args}: exit {code}, {err!r}")
+        root = ET.parse(svg).getroot()  # well-formed XML
+        check(root.tag == SVG_NS + "svg", f"edit --svg: root {root.tag}")
+        by_class = {}
+        for e in root.iter():
+            by_class.setdefault(e.get("class") or "", []).append(e)
+        curves = by_class.get("limit-curve before", []) + by_class.get("limit-curve after", [])
+        check(len(curves) == 2 and len(by_class.get("limit-curve after", [])) == 1
+              and all(len(points_of(c)) >= 200 for c in curves), f"edit --svg {keep}: two limit curves")
+        check(all(len(by_class.get(f"control-polygon {w}", [])) == 1
+                  and len(points_of(by_class[f"control-polygon {w}"][0])) == 5 for w in ("before", "after")),
+              f"edit --svg {keep}: two control polygons")
+        check(len(by_class.get("drag-arrow", [])) == 1 and len(by_class.get("dragged-point", [])) == 1
+              and by_class["dragged-point"][0].get("data-index") == "3", f"edit --svg {keep}: the drag")
+        check(len(by_class.get("centroid before", [])) == 1 and len(by_class.get("centroid after", [])) == 1,
+              f"edit --svg {keep}: centroids")
+        drawn_axes = [e for c, es in by_class.items() if c.startswith("principal-axis") for e in es]
+        check(len(drawn_axes) == 4, f"edit --svg {keep}: {len(drawn_axes)} principal axes, want 4")
+        # The polygon after is the output, at the screen map of the polygon before.
+        (x0, y0), (x1, y1) = points_of(by_class["control-polygon before"][0])[:2]
+        (u0, v0), (u1, v1) = [(float(F(x)), float(F(y))) for x, y in (l.split() for l in WHALE.splitlines()[:2])]
+        scale = math.hypot(x1 - x0, y1 - y0) / math.hypot(u1 - u0, v1 - v0)
+        for (sx, sy), (wx, wy) in zip(points_of(by_class["control-polygon after"][0]), points_in(out)):
+            check(abs(sx - (x0 + (float(wx) - u0) * scale)) < 0.02 and abs(sy - (y0 - (float(wy) - v0) * scale)) < 0.02,
+                  f"edit --svg {keep}: point ({float(wx)}, {float(wy)}) drawn at ({sx}, {sy})")
+        captions = " ".join(t.text or "" for t in by_class.get("caption", []))
+        check(all(w in captions for w in ("area", "centroid", "before", "after")), f"edit --svg: caption {captions!r}")
+
+    # Errors: exit 2, one line on standard error, nothing on standard output, no picture.
+    for args, stdin, message in [
+        (["--drag", "5:1,1"], None, '--drag "5:1,1": there is no point 5; the 5 points are numbered 0 to 4'),
+        (["--drag", "x:1,1"], None, 'the point number "x" is not a whole number'),
+        (["--drag", "-1:1,1"], None, 'the point number "-1" is not a whole number'),
+        (["--drag", ":1,1"], None, 'the point number "" is not a whole number'),
+        (["--drag", "1:1"], None, '--drag expects K:X,Y (K the number of a control point, counted from 0), got "1:1"'),
+        (["--drag", "1:1,2,3"], None, "--drag expects K:X,Y"),
+        (["--drag", "1"], None, "--drag expects K:X,Y"),
+        (["--drag", "1:a,2"], None, '--drag: "a" is not a number'),
+        (["--drag", "1:1,2/0"], None, '--drag: "2/0" divides by zero'),
+        (["--drag", "1:1e400,0"], None, "a coordinate is too large for double precision"),
+        (["--drag"], None, "--drag needs a value"),
+        (["--drag", "1:1,2", "--drag", "1:2,3"], None, "point 1 is dragged twice"),
+        (["--drag", "1:1,2", "--keep", "area,shape"], None,
+         '--keep: unknown "shape"; the words are area, centroid, second-moments'),
+        (["--drag", "1:1,2", "--keep", "area,,centroid"], None, "--keep expects words separated by commas"),
+        (["--drag", "1:1,2", "--scheme", "all"], None, 'edit: unknown scheme "all"; the schemes are linear,'),
+        (["--drag", "1:1,2", "--frobnicate"], None, 'unknown option "--frobnicate" for edit'),
+        ([], None, "edit needs at least one --drag K:X,Y"),
+        (["--drag", "0:0,0", "--drag", "1:1,0", "--drag", "2:1,1", "--drag", "3:0,1", "-"], SQUARE,
+         "edit: every control point is dragged (4 of 4): none is left free"),
+        (["--drag", "0:0.1,0", "-"], "0 0\n1 0\n1 1\n",  # 4 free coordinates for 6 moments
+         "edit: the free control points cannot restore the kept moments under cubic-bspline"),
+        (["--drag", "3:100,100"], None, "edit: the kept moments could not be restored under cubic-bspline"),
+        (["--drag", "0:1,1", "-"], "0 0\n1 0\n3 0\n", "edit: the curve encloses zero area under cubic-bspline"),
+        (["--drag", "0:1,1", "-"], "0 0\n1 0\n1 1\n---\n5 5\n6 5\n6 6\n",
+         "edit moves the points of one curve, and the input has 2"),
+        (["--drag", "0:1,1", "-"], "0 0\n1 x\n", 'line 2: expected two numbers, got "1 x"'),
+        (["--drag", "1:1,2", "--svg", os.path.join(WORK, "no-such-dir", "x.svg")], None, 'cannot write "'),
+    ]:
+        if os.path.exists(svg):
+            os.remove(svg)
+        full = ["edit"] + (args if "--svg" in args else ["--svg", svg] + args)
+        code, out, err = run(full, stdin or "")
+        check(code == 2 and out == "" and err.count("\n") == 1 and err.startswith("submoments: ") and message in err,
+              f"{full}: exit {code}, stdout {out!r}, stderr {err!r}, want {message!r}")
+        check(not os.path.exists(svg), f"{full}: an SVG was written despite the error")
+
+    code, out, err = run(["edit", "--help"])
+    check(code == 0 and out.startswith("usage: submoments edit") and "cubic-bspline" in out, "edit --help")
+    code, out, err = run(["--help"])
+    check(code == 0 and "submoments edit --drag K:X,Y" in out, "submoments --help does not name edit")
+
+
 CHECKS = {"paper_values": check_paper_values, "json": check_json,
           "exact_and_double": check_exact_and_double, "bad_input": check_bad_input, "svg": check_svg,
           "overflow": check_overflow, "run_time": check_run_time, "trace": check_trace,
-          "shape_and_extrusion": check_shape_and_extrusion, "holes": check_holes}
+          "shape_and_extrusion": check_shape_and_extrusion, "holes": check_holes,
+          "edit": check_edit}
 
 if __name__ == "__main__":
     if len(sys.argv) != 5 or sys.argv[1] not in CHECKS:

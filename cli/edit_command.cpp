@@ -1,0 +1,486 @@
+#include "edit_command.hpp"
+
+#include "command_status.hpp"
+#include "edit_svg.hpp"
+#include "number.hpp"
+#include "option_values.hpp"
+#include "output_file.hpp"
+#include "points.hpp"
+#include "usage_text.hpp"
+
+#include <submoments/submoments.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace submoments_cli {
+namespace {
+
+// The curve of the paper's figures, also cli/examples/whale.txt.
+const char* const paper_whale = "0 0\n2 0\n2 1\n1/3 1/4\n0 1\n";
+
+using point = std::array<double, 2>;
+
+std::string builtin_names() {
+    std::string names;
+    submoments::for_each_scheme([&](auto tag) {
+        names += (names.empty() ? "" : ", ") + std::string(decltype(tag)::name);
+    });
+    return names;
+}
+
+bool known_scheme(const std::string& name) {
+    bool known = false;
+    submoments::for_each_scheme([&](auto tag) { known = known || name == decltype(tag)::name; });
+    return known;
+}
+
+const char* const keep_words = "area, centroid, second-moments";
+
+// "--keep area,centroid": the words, each once or more; at least one.
+bool parse_keep(const std::string& value, edit_options& o, std::string& error) {
+    o.keep_area = o.keep_centroid = o.keep_second_moments = false;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = value.find(',', start);
+        const std::string word = value.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (word == "area") {
+            o.keep_area = true;
+        } else if (word == "centroid") {
+            o.keep_centroid = true;
+        } else if (word == "second-moments") {
+            o.keep_second_moments = true;
+        } else {
+            error = word.empty() ? "--keep expects words separated by commas (" + std::string(keep_words) +
+                                       "), got " + quoted(value)
+                                 : "--keep: unknown " + quoted(word) + "; the words are " + keep_words;
+            return false;
+        }
+        if (comma == std::string::npos) return true;
+        start = comma + 1;
+    }
+}
+
+// "--drag K:X,Y": K a whole number (0-based), X and Y numbers as in a point file, both within
+// double range.
+bool parse_drag(const std::string& value, drag& d, std::string& error) {
+    const std::string form = "--drag expects K:X,Y (K the number of a control point, counted from 0), got " +
+                             quoted(value);
+    const std::size_t colon = value.find(':');
+    if (colon == std::string::npos) {
+        error = form;
+        return false;
+    }
+    const std::string k = value.substr(0, colon);
+    if (k.empty() || k.size() > 9 || !std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+        error = "--drag " + quoted(value) + ": the point number " + quoted(k) +
+                " is not a whole number (K:X,Y, K counted from 0)";
+        return false;
+    }
+    d.index = static_cast<std::size_t>(std::stoul(k));
+    std::vector<mpq_class> xy;
+    if (!parse_option_numbers("--drag", value.substr(colon + 1), xy, error)) return false;
+    if (xy.size() != 2) {
+        error = form;
+        return false;
+    }
+    if (!std::isfinite(to_double(xy[0])) || !std::isfinite(to_double(xy[1]))) {
+        error = "--drag " + quoted(value) + ": a coordinate is too large for double precision, which the edit uses";
+        return false;
+    }
+    d.x = xy[0];
+    d.y = xy[1];
+    d.text = value;
+    return true;
+}
+
+// The shortest text that reads back as the same double: 15, 16 or 17 significant digits.
+std::string round_trip(double v) {
+    char buffer[40];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+        if (std::strtod(buffer, nullptr) == v) break;
+    }
+    return buffer;
+}
+
+std::string json_pair(const point& p) { return "[" + round_trip(p[0]) + ", " + round_trip(p[1]) + "]"; }
+
+std::string json_string(const std::string& s) {
+    std::string r = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            r += '\\';
+            r += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            r += buffer;
+        } else {
+            r += c;
+        }
+    }
+    return r + "\"";
+}
+
+// The kept words, in their order.
+std::vector<std::string> kept_list(const edit_options& o) {
+    std::vector<std::string> words;
+    if (o.keep_area) words.push_back("area");
+    if (o.keep_centroid) words.push_back("centroid");
+    if (o.keep_second_moments) words.push_back("second-moments");
+    return words;
+}
+
+// "area, centroid and second moments kept".
+std::string kept_sentence(const edit_options& o) {
+    std::vector<std::string> words;
+    if (o.keep_area) words.push_back("area");
+    if (o.keep_centroid) words.push_back("centroid");
+    if (o.keep_second_moments) words.push_back("second moments");
+    std::string s;
+    for (std::size_t i = 0; i < words.size(); ++i)
+        s += (i == 0 ? "" : i + 1 == words.size() ? " and " : ", ") + words[i];
+    return s + " kept";
+}
+
+submoments::keep keep_set(const edit_options& o) {
+    unsigned set = 0;
+    if (o.keep_area) set |= static_cast<unsigned>(submoments::keep::area);
+    if (o.keep_centroid) set |= static_cast<unsigned>(submoments::keep::centroid);
+    if (o.keep_second_moments) set |= static_cast<unsigned>(submoments::keep::second_moments);
+    return static_cast<submoments::keep>(set);
+}
+
+// The quantities of the `Scheme` curve on `points`; none when it has no centroid (zero area,
+// overflow).
+template <class Scheme>
+std::optional<edit_quantities> quantities_of(const std::vector<point>& points) {
+    const auto c = submoments::central_moments<Scheme, 2>(points);
+    if (!c) return std::nullopt;
+    edit_quantities q;
+    q.area = c->area;
+    q.centroid = c->centroid;
+    q.mu20 = (*c)(2, 0);
+    q.mu11 = (*c)(1, 1);
+    q.mu02 = (*c)(0, 2);
+    if (const auto m = submoments::mass_properties<Scheme>(points)) {
+        q.mass = m->mass;
+        q.principal_angle = m->principal_angle;
+        q.principal_moments = m->principal_moments;
+        q.axes = m->principal_moments[0] > 0 && m->mass > 0;
+    }
+    return q;
+}
+
+// Points near the limit curve: `control` subdivided until it has a few hundred points (at
+// least three steps, fewer for very large inputs).
+template <class Scheme>
+std::vector<point> limit_of(std::vector<point> control) {
+    constexpr std::size_t wanted = 400, ceiling = 100000;
+    for (int steps = 0; steps < 12; ++steps) {
+        if (steps >= 3 && control.size() >= wanted) break;
+        if (2 * control.size() > ceiling) break;
+        control = submoments::subdivide<Scheme>(control);
+    }
+    return control;
+}
+
+struct edit_result {
+    std::string error;  ///< "" on success
+    std::vector<point> points;
+    std::optional<edit_quantities> before, dragged, after;
+    std::vector<point> before_limit, after_limit;  ///< with --svg
+};
+
+template <class Scheme>
+edit_result edit_with(const edit_options& o, const std::vector<point>& reference, bool draw) {
+    edit_result r;
+    std::vector<point> edited = reference;
+    submoments::preserve_options options;
+    for (const drag& d : o.drags) {
+        edited[d.index] = {to_double(d.x), to_double(d.y)};
+        options.pinned.push_back(d.index);
+    }
+    const auto restored = submoments::preserve_moments<Scheme>(reference, edited, keep_set(o), options);
+    const std::string under = " under " + std::string(Scheme::name);
+    if (!restored) {
+        switch (restored.status()) {
+        case submoments::status::zero_area:
+            r.error = "edit: the curve encloses zero area" + under + ", so it has no moments to keep";
+            break;
+        case submoments::status::unreachable:
+            r.error = "edit: the free control points cannot restore the kept moments" + under +
+                      " (too few of them, or a degenerate curve)";
+            break;
+        case submoments::status::not_converged:
+            r.error = "edit: the kept moments could not be restored" + under +
+                      " by small moves of the free control points; try a shorter drag";
+            break;
+        default:
+            r.error = std::string("edit: ") + submoments::describe(restored.status());
+        }
+        return r;
+    }
+    r.points = *restored;
+    r.before = quantities_of<Scheme>(reference);
+    r.dragged = quantities_of<Scheme>(edited);
+    r.after = quantities_of<Scheme>(r.points);
+    if (!r.before || !r.after) {  // a guard: after a success both curves have moments
+        r.error = "edit: the moments of the curve" + under + " overflow double precision";
+        return r;
+    }
+    if (draw) {
+        r.before_limit = limit_of<Scheme>(reference);
+        r.after_limit = limit_of<Scheme>(r.points);
+    }
+    return r;
+}
+
+std::string quantities_json(const std::optional<edit_quantities>& q) {
+    if (!q) return "null";
+    return "{\"area\": " + round_trip(q->area) + ", \"centroid\": " + json_pair(q->centroid) +
+           ", \"mu20\": " + round_trip(q->mu20) + ", \"mu11\": " + round_trip(q->mu11) +
+           ", \"mu02\": " + round_trip(q->mu02) +
+           ", \"principal_angle\": " + (q->axes ? round_trip(q->principal_angle) : std::string("null")) + "}";
+}
+
+std::string points_text(const std::vector<point>& points) {
+    std::string s;
+    for (const point& p : points) s += round_trip(p[0]) + " " + round_trip(p[1]) + "\n";
+    return s;
+}
+
+std::string edit_json(const edit_options& o, const std::vector<point>& reference, const edit_result& r) {
+    std::string keep;
+    for (const std::string& w : kept_list(o)) keep += (keep.empty() ? "" : ", ") + json_string(w);
+    std::string drags;
+    for (const drag& d : o.drags)
+        drags += std::string(drags.empty() ? "" : ", ") + "{\"index\": " + std::to_string(d.index) +
+                 ", \"from\": " + json_pair(reference[d.index]) + ", \"to\": " + json_pair(r.points[d.index]) + "}";
+    std::string points;
+    for (const point& p : r.points) points += (points.empty() ? "" : ", ") + json_pair(p);
+    return "{\"scheme\": " + json_string(o.scheme) + ", \"keep\": [" + keep + "], \"status\": \"ok\", \"n\": " +
+           std::to_string(r.points.size()) + ", \"drags\": [" + drags + "], \"points\": [" + points +
+           "], \"before\": " + quantities_json(r.before) + ", \"dragged\": " + quantities_json(r.dragged) +
+           ", \"after\": " + quantities_json(r.after) + "}\n";
+}
+
+int write_out(const std::string& text) {
+    std::string error;
+    if (write_standard_output(text, error)) return exit_ok;
+    complain(error);
+    return exit_output_failed;
+}
+
+}  // namespace
+
+bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& error) {
+    bool only_files = false, file_given = false;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (only_files || arg.size() < 2 || arg[0] != '-') {
+            if (file_given) {
+                error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
+                return false;
+            }
+            o.file = arg;
+            file_given = true;
+            continue;
+        }
+        if (arg == "--") {
+            only_files = true;
+            continue;
+        }
+        std::string value;
+        bool has_value = false;
+        if (const auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+            value = arg.substr(eq + 1);
+            arg.resize(eq);
+            has_value = true;
+        }
+        const auto take_value = [&]() {
+            if (has_value) return true;
+            if (i + 1 >= argc) {
+                error = arg + " needs a value";
+                return false;
+            }
+            value = argv[++i];
+            return true;
+        };
+        const auto no_value = [&]() {
+            if (has_value) error = arg + " takes no value";
+            return !has_value;
+        };
+        if (arg == "--drag") {
+            drag d;
+            if (!take_value() || !parse_drag(value, d, error)) return false;
+            for (const drag& earlier : o.drags)
+                if (earlier.index == d.index) {
+                    error = "--drag: point " + std::to_string(d.index) + " is dragged twice (" + quoted(earlier.text) +
+                            " and " + quoted(d.text) + ")";
+                    return false;
+                }
+            o.drags.push_back(d);
+        } else if (arg == "--keep") {
+            if (!take_value() || !parse_keep(value, o, error)) return false;
+        } else if (arg == "--scheme") {
+            if (!take_value()) return false;
+            if (!known_scheme(value)) {
+                error = "edit: unknown scheme " + quoted(value) + "; the schemes are " + builtin_names();
+                return false;
+            }
+            o.scheme = value;
+        } else if (arg == "--svg") {
+            if (!take_value()) return false;
+            if (value.empty()) {
+                error = "--svg needs a file name";
+                return false;
+            }
+            o.svg = value;
+        } else if (arg == "--json") {
+            if (!no_value()) return false;
+            o.json = true;
+        } else if (arg == "--help" || arg == "-h") {
+            o.help = true;
+        } else {
+            error = "unknown option " + quoted(arg) + " for edit (see submoments edit --help)";
+            return false;
+        }
+    }
+    if (o.help) return true;
+    if (o.drags.empty()) {
+        error = "edit needs at least one --drag K:X,Y (control point K, counted from 0, moved to X,Y)";
+        return false;
+    }
+    return true;
+}
+
+std::string edit_usage() {
+    return "usage: submoments edit --drag K:X,Y [--drag K:X,Y ...] [--keep WHAT] [--scheme NAME]\n"
+           "                       [--svg FILE] [--json] [FILE]\n"
+           "\n"
+           "A moment-preserving edit of the curve in FILE (the paper's whale\n"
+           "(0,0),(2,0),(2,1),(1/3,1/4),(0,1) when none is given; \"-\" is standard input):\n"
+           "control point K moves to (X, Y) and stays there, and the other points move as\n"
+           "little as possible (least squares, to first order) so that the kept moments are\n"
+           "again those of the curve before the drag. In double precision. Prints the edited\n"
+           "control points, one \"x y\" per line, each number the shortest that reads back as\n"
+           "the same double: a point file for submoments itself.\n"
+           "\n" +
+           option_help("--drag K:X,Y", "move control point K (counted from 0, in the order of the file) to X,Y; "
+                                       "X and Y as in a point file (1.5, -2, 1/3); give it again for more points") +
+           option_help("--keep WHAT", "what stays as it was, words separated by commas: area, centroid, "
+                                      "second-moments (the central ones, hence the principal axes and moments); "
+                                      "default all three") +
+           option_help("--scheme NAME", "the scheme of the curve: " + builtin_names() + " (default cubic-bspline)") +
+           option_help("--json", "one JSON object instead: \"points\", \"drags\" (index, from, to), \"status\", "
+                                 "and the area, centroid, central second moments and principal angle "
+                                 "\"before\", \"dragged\" (moved but not restored) and \"after\"") +
+           option_help("--svg FILE", "also draw the curve before (dashed) and after (solid), the drag, the "
+                                     "centroids and the principal axes into FILE") +
+           "  --help\n"
+           "\n"
+           "Exit status: 0 on success; 2 for bad options or input, or when the kept moments\n"
+           "cannot be restored (every point dragged, too few free points, a drag too far),\n"
+           "with a one-line message on standard error and nothing on standard output; 1 when\n"
+           "the output cannot be written.\n";
+}
+
+int edit_command(int argc, char** argv) {
+    edit_options o;
+    std::string error;
+    if (!parse_edit_options(argc, argv, o, error)) {
+        complain(error);
+        return exit_bad_input;
+    }
+    if (o.help) return write_out(edit_usage());
+
+    std::string text = paper_whale;
+    if (!o.file.empty()) {
+        if (o.file == "-" && isatty(STDIN_FILENO))
+            std::fputs("submoments: reading points from the terminal; end with Ctrl-D (see --help)\n", stderr);
+        if (!read_text(o.file, text, error)) {
+            complain(error);
+            return exit_bad_input;
+        }
+    }
+    const std::string source = !o.file.empty() && o.file != "-" ? o.file + ", " : "";
+    point_list input;
+    if (!parse_points(text, input, error)) {
+        complain(source + error);
+        return exit_bad_input;
+    }
+    // preserve_moments edits one curve.
+    if (input.curve_sizes.size() > 1) {
+        complain(source + "edit moves the points of one curve, and the input has " +
+                 std::to_string(input.curve_sizes.size()) + " (separated by \"" + std::string(curve_separator) +
+                 "\" lines)");
+        return exit_bad_input;
+    }
+    std::vector<point> reference(input.points.size());
+    for (std::size_t i = 0; i < reference.size(); ++i) {
+        reference[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
+        if (!(std::isfinite(reference[i][0]) && std::isfinite(reference[i][1]))) {
+            complain(source + "line " + std::to_string(input.lines[i]) +
+                     ": a coordinate is too large for double precision, which the edit uses");
+            return exit_bad_input;
+        }
+    }
+    const std::size_t n = reference.size();
+    for (const drag& d : o.drags)
+        if (d.index >= n) {
+            complain("--drag " + quoted(d.text) + ": there is no point " + std::to_string(d.index) + "; the " +
+                     std::to_string(n) + (n == 1 ? " point is numbered 0" : " points are numbered 0 to " +
+                                                                                std::to_string(n - 1)));
+            return exit_bad_input;
+        }
+    if (o.drags.size() == n) {
+        complain("edit: every control point is dragged (" + std::to_string(n) + " of " + std::to_string(n) +
+                 "): none is left free to restore the kept moments");
+        return exit_bad_input;
+    }
+
+    edit_result r;
+    submoments::for_each_scheme([&](auto tag) {
+        using scheme = decltype(tag);
+        if (o.scheme == scheme::name) r = edit_with<scheme>(o, reference, !o.svg.empty());
+    });
+    if (!r.error.empty()) {
+        complain(r.error);
+        return exit_bad_input;
+    }
+
+    if (!o.svg.empty()) {
+        edit_picture p;
+        const std::string name = o.file.empty() ? std::string("the paper's whale")
+                                 : o.file == "-" ? std::string("standard input")
+                                                 : o.file.substr(o.file.find_last_of('/') + 1);
+        std::string which;
+        for (std::size_t i = 0; i < o.drags.size(); ++i)
+            which += (i == 0 ? "" : i + 1 == o.drags.size() ? " and " : ", ") + std::to_string(o.drags[i].index);
+        p.title = name + " under " + o.scheme + ": control point" + (o.drags.size() == 1 ? " " : "s ") + which +
+                  " dragged" + (o.drags.size() == 1 ? " to (" + o.drags[0].text.substr(o.drags[0].text.find(':') + 1) + ")" : "");
+        p.kept = kept_sentence(o);
+        p.before = {reference, r.before_limit, *r.before};
+        p.after = {r.points, r.after_limit, *r.after};
+        p.has_dragged_only = r.dragged.has_value();
+        if (r.dragged) p.dragged_only = *r.dragged;
+        for (const drag& d : o.drags) p.dragged.push_back(d.index);
+        if (!write_file(o.svg, edit_svg(p), error)) {
+            complain(error);
+            return exit_bad_input;
+        }
+    }
+    return write_out(o.json ? edit_json(o, reference, r) : points_text(r.points));
+}
+
+}  // namespace submoments_cli
