@@ -9,8 +9,10 @@
 ///     if (g) { double d_area_d_x3 = g[3].x(0, 0); }
 ///
 /// The tool for editing a curve while its moments stay put (preserve.hpp) and for optimising
-/// shapes. The evaluation is scalar, term by term (not the vector kernels of moments()): its
-/// cost is about (d + 2) times the terms of the form per control point.
+/// shapes. For the generated tags in float and double the table kernel runs backwards
+/// (detail/table_gradient.hpp: the derivatives of each group, on the same vectors of facets as
+/// moments()); schemes solved at run time, long double and mpq_class go term by term, at about
+/// (d + 2) times the terms of the form per control point.
 
 #include <algorithm>
 #include <array>
@@ -26,6 +28,7 @@
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
 #include "detail/shift.hpp"
+#include "detail/table_gradient.hpp"
 #include "schemes.hpp"
 #include "status.hpp"
 
@@ -74,14 +77,26 @@ private:
 
 namespace detail {
 
-/// A generated tag's global form, term by term.
+/// A generated tag's global form, term by term, and its vector kernel (table_gradient.hpp).
 template <class Scheme>
 struct tag_terms {
+    static constexpr bool double_kernel = true;
+    /// Adds the derivatives in double; false for a coordinate that is not finite.
+    template <int D, class Local>
+    bool add_double_gradients(const Local& local, std::size_t n, double* grad) const {
+        return gradient_scheme<Scheme, D>(local, n, grad);
+    }
     std::size_t begin(int mu) const { return Scheme::term_begin[mu]; }
     const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets[t]; }
     double coefficient(std::size_t t) const { return Scheme::term_coefficients[t]; }
     const exact_form_view& exact_form() const { return exact_view_of<Scheme>(); }
 };
+
+/// Whether Terms has a vector kernel in double (tags do; schemes solved at run time go term by term).
+template <class Terms, class = void>
+inline constexpr bool has_double_kernel = false;
+template <class Terms>
+inline constexpr bool has_double_kernel<Terms, std::void_t<decltype(Terms::double_kernel)>> = Terms::double_kernel;
 
 /// The arithmetic of the gradients: double for float, else T itself.
 template <class T>
@@ -96,7 +111,12 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
     using C = gradient_compute<T>;
     constexpr int count = moment_count(D);
     const std::size_t n = access.size();
-    scratch.assign(n * 2 * count, C(0));
+    constexpr bool in_rows = has_double_kernel<Terms> && std::is_same_v<C, double>;
+    if (in_rows) {
+        if (scratch.size() < n * 2 * count) scratch.resize(n * 2 * count);  // the kernel clears it
+    } else {
+        scratch.assign(n * 2 * count, C(0));
+    }
     C rx = 0;
     C ry = 0;
     if constexpr (std::is_floating_point_v<T>) {
@@ -105,30 +125,52 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
         const std::array<C, 2> r = reference_point<C>(access);
         rx = r[0];
         ry = r[1];
-        add_gradients<D, C>(
-            terms, [&](std::size_t t, int) { return C(terms.coefficient(t)); }, n,
-            [&](std::size_t i) { return C(access.x(i)) - rx; }, [&](std::size_t i) { return C(access.y(i)) - ry; },
-            scratch.data());
+        if constexpr (in_rows) {
+            const auto shifted = [&](std::size_t i) SUBMOMENTS_INLINE_LAMBDA {
+                return std::array<double, 2>{C(access.x(i)) - rx, C(access.y(i)) - ry};
+            };
+            if (!terms.template add_double_gradients<D>(shifted, n, scratch.data())) return status::non_finite_input;
+        } else {
+            add_gradients<D, C>(
+                terms, [&](std::size_t t, int) { return C(terms.coefficient(t)); }, n,
+                [&](std::size_t i) { return C(access.x(i)) - rx; },
+                [&](std::size_t i) { return C(access.y(i)) - ry; }, scratch.data());
+        }
     } else {
         evaluator<T>::template gradients<D>(terms.exact_form(), access, scratch);  // rational.hpp
     }
-    for (std::size_t k = 0; k < n; ++k) {
-        for (int axis = 0; axis < 2; ++axis) {
-            const C* local = &scratch[k * 2 * count + static_cast<std::size_t>(axis * count)];
-            T* into = axis == 0 ? out[k].dx : out[k].dy;
-            if constexpr (std::is_floating_point_v<T>) {
-                // The derivative of M_{p,q} = sum C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}, r fixed.
-                C about_reference[count];
-                C moved[count];
-                for (int mu = 0; mu < count; ++mu) about_reference[mu] = local[mu];
-                shift_moments<D>(about_reference, rx, ry, moved);
-                for (int mu = 0; mu < count; ++mu)
-                    if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
-                        return status::non_finite_input;
-            } else {
-                for (int mu = 0; mu < count; ++mu) into[mu] = local[mu];
+    if constexpr (std::is_floating_point_v<T>) {
+        // The derivative of M_{p,q} = sum C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}, r fixed.
+        const moment_shift<D, C> shift(rx, ry);
+        if constexpr (in_rows) {
+            if (!gradient_rows_to_points<D, T>(scratch.data(), n, shift, out)) return status::non_finite_input;
+            if constexpr (!std::is_same_v<T, double>) {  // float: overflow in the conversion
+                for (std::size_t k = 0; k < n; ++k)
+                    for (int mu = 0; mu < count; ++mu)
+                        if (!std::isfinite(out[k].dx[mu]) || !std::isfinite(out[k].dy[mu]))
+                            return status::non_finite_input;
+            }
+            return status::ok;
+        } else {
+            for (std::size_t k = 0; k < n; ++k) {
+                for (int axis = 0; axis < 2; ++axis) {
+                    C about_reference[count];
+                    C moved[count];
+                    for (int mu = 0; mu < count; ++mu) about_reference[mu] = scratch[(k * 2 + axis) * count + mu];
+                    shift.apply(about_reference, moved);
+                    T* into = axis == 0 ? out[k].dx : out[k].dy;
+                    for (int mu = 0; mu < count; ++mu)
+                        if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
+                            return status::non_finite_input;
+                }
             }
         }
+    } else {
+        for (std::size_t k = 0; k < n; ++k)
+            for (int mu = 0; mu < count; ++mu) {
+                out[k].dx[mu] = scratch[k * 2 * count + mu];
+                out[k].dy[mu] = scratch[(k * 2 + 1) * count + mu];
+            }
     }
     return status::ok;
 }

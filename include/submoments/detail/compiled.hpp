@@ -1,6 +1,7 @@
 #pragma once
 // The compiled mode (the CMake target submoments::compiled defines SUBMOMENTS_COMPILED): the
-// chunk kernels of the built-in schemes and of run-time schemes are declared here, as explicit
+// chunk kernels of the built-in schemes (moments and gradients) and of run-time schemes are
+// declared here, as explicit
 // instantiations compiled once into the library, instead of being compiled in every
 // translation unit that evaluates them. They are most of a unit's compile time (the unrolled
 // kernels, for three instruction sets); the rest of the library stays in the headers. Schemes
@@ -13,6 +14,7 @@
 #include "../tables/builtin.hpp"
 #include "contract.hpp"
 #include "runtime_kernel.hpp"
+#include "table_gradient.hpp"
 
 #ifndef SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION
 #define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION extern template
@@ -23,6 +25,9 @@
 #define SUBMOMENTS_DETAIL_TAG_KERNEL_FOR(isa, tag, ...)                                  \
     SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void job_##isa<::submoments::tag, __VA_ARGS__>( \
         const chunk_frame<::submoments::tag::support>&, int, chunk_result&);
+#define SUBMOMENTS_DETAIL_GRADIENT_KERNEL_FOR(isa, tag, d)                                          \
+    SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void gradient_job_##isa<::submoments::tag, d>( \
+        const chunk_frame<::submoments::tag::support>&, int, const gradient_target&);
 #define SUBMOMENTS_DETAIL_RUNTIME_KERNEL_FOR(isa, ...)                        \
     SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void runtime_job_##isa<__VA_ARGS__>( \
         const runtime_table&, const chunk_frame<runtime_table::support>&, int, chunk_result&);
@@ -37,17 +42,19 @@
 #endif
 #define SUBMOMENTS_DETAIL_TAG_KERNEL(tag, ...) \
     SUBMOMENTS_DETAIL_FOR_ISAS(SUBMOMENTS_DETAIL_TAG_KERNEL_FOR, tag, __VA_ARGS__)
+#define SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, d) \
+    SUBMOMENTS_DETAIL_FOR_ISAS(SUBMOMENTS_DETAIL_GRADIENT_KERNEL_FOR, tag, d)
 #define SUBMOMENTS_DETAIL_RUNTIME_KERNEL(...) SUBMOMENTS_DETAIL_FOR_ISAS(SUBMOMENTS_DETAIL_RUNTIME_KERNEL_FOR, __VA_ARGS__)
 
-// A tag's jobs (contract.hpp): the table's moments of each degree 0 .. max_degree, and for the
-// B-spline schemes quadrature through each degree 1 .. max_degree.
-#define SUBMOMENTS_DETAIL_TABLE_JOBS_0(tag) SUBMOMENTS_DETAIL_TAG_KERNEL(tag, table_degree<0>)
-#define SUBMOMENTS_DETAIL_TABLE_JOBS_1(tag) \
-    SUBMOMENTS_DETAIL_TABLE_JOBS_0(tag) SUBMOMENTS_DETAIL_TAG_KERNEL(tag, table_degree<1>)
-#define SUBMOMENTS_DETAIL_TABLE_JOBS_2(tag) \
-    SUBMOMENTS_DETAIL_TABLE_JOBS_1(tag) SUBMOMENTS_DETAIL_TAG_KERNEL(tag, table_degree<2>)
-#define SUBMOMENTS_DETAIL_TABLE_JOBS_3(tag) \
-    SUBMOMENTS_DETAIL_TABLE_JOBS_2(tag) SUBMOMENTS_DETAIL_TAG_KERNEL(tag, table_degree<3>)
+// A tag's jobs (contract.hpp, table_gradient.hpp): the table's moments of each degree
+// 0 .. max_degree and their gradients, and for the B-spline schemes quadrature through each
+// degree 1 .. max_degree.
+#define SUBMOMENTS_DETAIL_DEGREE_JOBS(tag, d) \
+    SUBMOMENTS_DETAIL_TAG_KERNEL(tag, table_degree<d>) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, d)
+#define SUBMOMENTS_DETAIL_TABLE_JOBS_0(tag) SUBMOMENTS_DETAIL_DEGREE_JOBS(tag, 0)
+#define SUBMOMENTS_DETAIL_TABLE_JOBS_1(tag) SUBMOMENTS_DETAIL_TABLE_JOBS_0(tag) SUBMOMENTS_DETAIL_DEGREE_JOBS(tag, 1)
+#define SUBMOMENTS_DETAIL_TABLE_JOBS_2(tag) SUBMOMENTS_DETAIL_TABLE_JOBS_1(tag) SUBMOMENTS_DETAIL_DEGREE_JOBS(tag, 2)
+#define SUBMOMENTS_DETAIL_TABLE_JOBS_3(tag) SUBMOMENTS_DETAIL_TABLE_JOBS_2(tag) SUBMOMENTS_DETAIL_DEGREE_JOBS(tag, 3)
 #define SUBMOMENTS_DETAIL_QUADRATURE_JOBS_0_0(tag)
 #define SUBMOMENTS_DETAIL_QUADRATURE_JOBS_0_1(tag)
 #define SUBMOMENTS_DETAIL_QUADRATURE_JOBS_0_2(tag)

@@ -40,4 +40,37 @@ void shift_moments(const C (&local)[moment_count(D)], const C& rx, const C& ry, 
     }
 }
 
+/// shift_moments as a matrix, for shifting many sets of moments by the same r:
+/// out[mu] = sum over nu of weight[mu][nu] * local[nu], in shift_moments' order.
+template <int D, class C>
+struct moment_shift {
+    C weight[moment_count(D)][moment_count(D)] = {};
+
+    moment_shift(const C& rx, const C& ry) {
+        C px[D + 1];
+        C py[D + 1];
+        px[0] = 1;
+        py[0] = 1;
+        for (int i = 1; i <= D; ++i) {
+            px[i] = px[i - 1] * rx;
+            py[i] = py[i - 1] * ry;
+        }
+        for (int d = 0; d <= D; ++d)
+            for (int q = 0; q <= d; ++q)
+                for (int i = 0; i <= d - q; ++i)
+                    for (int j = 0; j <= q; ++j)
+                        weight[moment_index(d - q, q)][moment_index(i, j)] =
+                            C(binomial(d - q, i) * binomial(q, j)) * px[d - q - i] * py[q - j];
+    }
+
+    /// out = the shifted `local`; the highest powers of r last, as in shift_moments.
+    void apply(const C (&local)[moment_count(D)], C (&out)[moment_count(D)]) const {
+        for (int mu = 0; mu < moment_count(D); ++mu) {
+            C sum = 0;
+            for (int nu = moment_count(D) - 1; nu >= 0; --nu) sum += weight[mu][nu] * local[nu];
+            out[mu] = sum;
+        }
+    }
+};
+
 }  // namespace submoments::detail

@@ -1,0 +1,407 @@
+#pragma once
+// The gradients of a generated tag's moments, on the table kernel's program (table_kernel.hpp):
+// the same frame, blocks of W facets and groups, run backwards. A group adds
+//   P * S,  P = f_0 * .. * f_d (its prefix factors),  S = sum_j c_j * y[e0 + j] (its leaves)
+// to each facet, so its derivatives are c_j * P in the leaf y[e0 + j] and S times the product
+// of the other prefix factors in f_i. Per block they are summed into one vector per factor
+// position (x or y, offset 0 .. m-1: lane f holds facet f's part); the leaves' sums have
+// constant positions and stay in registers as the leaves do. The sums of a few blocks are
+// stored, then added to the rows of the control points they belong to (facet + offset), one
+// position at a time: adding each block's vectors to the rows directly would make every block
+// read what it has just stored at an address a few doubles away, which processors do not
+// forward. As in the forward kernel, nothing is reassociated across lanes.
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+#include "chunk_frame.hpp"
+#include "contract.hpp"
+#include "dispatch.hpp"
+#include "moment_index.hpp"
+#include "shift.hpp"
+#include "simd.hpp"
+#include "table_kernel.hpp"
+
+namespace submoments::detail {
+
+SUBMOMENTS_VECTOR_CODE_BEGIN
+
+/// Where a block's derivatives are summed: position s < m is x at offset s, m + s is y at
+/// offset s, each one vector (lane f: facet f's part) at at + s * stride.
+struct block_positions {
+    double* at;
+    int stride;
+
+    template <class V>
+    SUBMOMENTS_KERNEL_INLINE void add(int s, const V& v) const {
+        double* p = at + s * stride;
+        V sum;
+        load(sum, p);
+        sum += v;
+        store(sum, p);
+    }
+};
+
+/// leaf[e0 + j] += c[j] * product, the derivatives in a group's leaves.
+template <int e0, class V, int... j>
+SUBMOMENTS_KERNEL_INLINE void add_leaf_derivatives(const double* c, const V& product, V* leaf,
+                                                   std::integer_sequence<int, j...>) {
+    ((leaf[e0 + j] += c[j] * product), ...);
+}
+
+/// The derivatives of the groups of run key(mu, e0, leaves) of one block.
+template <class Table, int D, int mu, int e0, int leaves, class V>
+SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* leaf, const block_positions& g) {
+    using program_type = table_program::program<Table, D>;
+    const auto& program = table_program::program_data<Table, D>;
+    constexpr int m = Table::support;
+    constexpr int y_start = program_type::y_start;
+    constexpr int d = table_program::degree_of(mu);
+    constexpr int key = program_type::key(mu, e0, leaves);
+    constexpr std::size_t begin = program.begin[key];
+    constexpr std::size_t end = program.begin[key + 1];
+    if constexpr (end > begin) {
+        const double* coefficient = program.coefficient + program.coefficient_begin[key];
+        // Named vectors, not arrays indexed in loops: the compilers would keep such arrays in
+        // memory (see table_kernel.hpp).
+        static_assert(d <= 3, "the prefix of a degree-3 moment has four factors");
+        const auto position = [](int at) { return at < y_start ? at : at - y_start + m; };
+        for (std::size_t group = begin; group < end; ++group, coefficient += leaves) {
+            const std::uint16_t* at = program.prefix_of[group].factor;
+            V f0;
+            V f1{};
+            V f2{};
+            V f3{};
+            load(f0, frame + at[0]);
+            if constexpr (d >= 1) load(f1, frame + at[1]);
+            if constexpr (d >= 2) load(f2, frame + at[2]);
+            if constexpr (d >= 3) load(f3, frame + at[3]);
+            const V b1 = f0 * f1;  // the products of the first factors
+            const V b2 = b1 * f2;
+            V product = f0;
+            if constexpr (d == 1) product = b1;
+            if constexpr (d == 2) product = b2;
+            if constexpr (d == 3) product = b2 * f3;
+            V sum{};
+            V unused{};
+            sum_leaves<e0, false>(coefficient, y, y, sum, unused, std::make_integer_sequence<int, leaves>{});
+            add_leaf_derivatives<e0>(coefficient, product, leaf, std::make_integer_sequence<int, leaves>{});
+            // The prefix factors, last first: `after` is the sum times the factors after them.
+            if constexpr (d == 0) {
+                g.add(position(at[0]), sum);
+            } else if constexpr (d == 1) {
+                g.add(position(at[1]), V(sum * f0));
+                g.add(position(at[0]), V(sum * f1));
+            } else if constexpr (d == 2) {
+                g.add(position(at[2]), V(sum * b1));
+                const V after = sum * f2;
+                g.add(position(at[1]), V(after * f0));
+                g.add(position(at[0]), V(after * f1));
+            } else {
+                g.add(position(at[3]), V(sum * b2));
+                V after = sum * f3;
+                g.add(position(at[2]), V(after * b1));
+                after *= f2;
+                g.add(position(at[1]), V(after * f0));
+                g.add(position(at[0]), V(after * f1));
+            }
+        }
+    }
+}
+
+template <class Table, int D, int mu, int e0, class V, int... c>
+SUBMOMENTS_KERNEL_INLINE void gradient_runs(const double* frame, const V* y, V* leaf, const block_positions& g,
+                                            std::integer_sequence<int, c...>) {
+    (gradient_run<Table, D, mu, e0, c + 1>(frame, y, leaf, g), ...);
+}
+
+template <class Table, int D, int mu, class V, int... e0>
+SUBMOMENTS_KERNEL_INLINE void gradient_all_runs(const double* frame, const V* y, V* leaf, const block_positions& g,
+                                                std::integer_sequence<int, e0...>) {
+    constexpr int m = Table::support;
+    (gradient_runs<Table, D, mu, e0>(frame, y, leaf, g, std::make_integer_sequence<int, m - e0>{}), ...);
+}
+
+/// The derivatives of moment mu (of degree D) for the block at `frame`, into `g`.
+template <class Table, int D, int mu, class V>
+SUBMOMENTS_KERNEL_INLINE void gradient_block(const double* frame, const block_positions& g) {
+    constexpr int m = Table::support;
+    V y[m];
+    V leaf[m];
+    load_leaves<V, table_program::program<Table, D>::y_start>(frame, y, std::make_integer_sequence<int, m>{});
+    const V zero{};
+    for (int e = 0; e < m; ++e) leaf[e] = zero;
+    for (int s = 0; s < m; ++s) store(zero, g.at + s * g.stride);
+    for (int e = 0; e < m; ++e) store(leaf[e], g.at + (m + e) * g.stride);
+    gradient_all_runs<Table, D, mu>(frame, y, leaf, g, std::make_integer_sequence<int, m>{});
+    for (int e = 0; e < m; ++e) g.add(m + e, leaf[e]);
+}
+
+/// Where a chunk's derivatives go: rows of n doubles, dM_mu/dx of point k at
+/// grad[mu * n + k] and dM_mu/dy at grad[(moments + mu) * n + k]; the chunk's facets start at
+/// point `start`.
+struct gradient_target {
+    double* grad;
+    std::size_t n;
+    std::size_t start;
+    int moments;
+};
+
+inline constexpr int gradient_blocks_stored = 64;  // facets whose block sums are stored at once
+
+/// row[(first + j) mod n] += sums[j], j < count: vectors of V unless it wraps.
+template <class V>
+SUBMOMENTS_KERNEL_INLINE void add_to_row(double* row, std::size_t n, std::size_t first, const double* sums,
+                                         int count) {
+    constexpr int W = lanes_of<V>;
+    if (first + static_cast<std::size_t>(count) <= n) {
+        double* into = row + first;
+        int j = 0;
+        for (; j + W <= count; j += W) {
+            V a;
+            V b;
+            load(a, into + j);
+            load(b, sums + j);
+            a += b;
+            store(a, into + j);
+        }
+        for (; j < count; ++j) into[j] += sums[j];
+    } else {
+        std::size_t k = first % n;
+        for (int j = 0; j < count; ++j) {
+            row[k] += sums[j];
+            if (++k == n) k = 0;
+        }
+    }
+}
+
+/// Adds the derivatives of moment mu (of degree D) over the chunk's `count` facets.
+template <class Table, int D, int mu, class V>
+SUBMOMENTS_KERNEL_INLINE void gradient_moment(const double* frame, int count, const gradient_target& target) {
+    constexpr int m = Table::support;
+    constexpr int W = lanes_of<V>;
+    constexpr int stored = gradient_blocks_stored;
+    static_assert(stored % W == 0 && frame_chunk % stored == 0, "whole blocks in each stored part");
+    alignas(64) double sums[2 * m][stored];
+    double* const row_x = target.grad + static_cast<std::size_t>(mu) * target.n;
+    double* const row_y = target.grad + static_cast<std::size_t>(target.moments + mu) * target.n;
+    for (int first = 0; first < count; first += stored) {
+        const int facets = count - first < stored ? count - first : stored;
+        // The last block may run past the chunk's facets: its extra lanes are never read.
+        for (int f = 0; f < facets; f += W)
+            gradient_block<Table, D, mu, V>(frame + first + f, block_positions{&sums[0][f], stored});
+        for (int s = 0; s < 2 * m; ++s)
+            add_to_row<V>(s < m ? row_x : row_y, target.n,
+                       target.start + static_cast<std::size_t>(first + (s < m ? s : s - m)), sums[s], facets);
+    }
+}
+
+template <class Table, int d, class V, int... q>
+SUBMOMENTS_KERNEL_INLINE void gradient_degree(const double* frame, int count, const gradient_target& target,
+                                              std::integer_sequence<int, q...>) {
+    (gradient_moment<Table, d, table_program::first_moment(d) + q, V>(frame, count, target), ...);
+}
+
+// One kernel per scheme, degree and instruction set, as for the moments (contract.hpp).
+template <class Scheme, int d>
+[[gnu::noinline]] void gradient_job_baseline(const chunk_frame<Scheme::support>& frame, int count,
+                                             const gradient_target& target) {
+    gradient_degree<Scheme, d, baseline_vector>(frame.data, count, target, std::make_integer_sequence<int, d + 1>{});
+}
+
+#if SUBMOMENTS_X86_DISPATCH
+template <class Scheme, int d>
+[[gnu::target("avx2,fma"), gnu::noinline]] void gradient_job_avx2(const chunk_frame<Scheme::support>& frame,
+                                                                  int count, const gradient_target& target) {
+    gradient_degree<Scheme, d, vec4d>(frame.data, count, target, std::make_integer_sequence<int, d + 1>{});
+}
+
+template <class Scheme, int d>
+[[gnu::target("avx512f,avx512dq,avx2,fma"), gnu::noinline]] void gradient_job_avx512(
+    const chunk_frame<Scheme::support>& frame, int count, const gradient_target& target) {
+    gradient_degree<Scheme, d, vec8d>(frame.data, count, target, std::make_integer_sequence<int, d + 1>{});
+}
+#endif
+
+template <class Scheme, int d>
+void gradient_job(const chunk_frame<Scheme::support>& frame, int count, const gradient_target& target,
+                  isa level) {
+#if SUBMOMENTS_X86_DISPATCH
+    if (level == isa::avx512) return gradient_job_avx512<Scheme, d>(frame, count, target);
+    if (level == isa::avx2) return gradient_job_avx2<Scheme, d>(frame, count, target);
+#else
+    (void)level;
+#endif
+    gradient_job_baseline<Scheme, d>(frame, count, target);
+}
+
+template <class Scheme, int... d>
+void gradient_jobs(const chunk_frame<Scheme::support>& frame, int count, const gradient_target& target, isa level,
+                   std::integer_sequence<int, d...>) {
+    (gradient_job<Scheme, d>(frame, count, target, level), ...);
+}
+
+/// The derivatives of the raw moments mu of degree <= D of the n >= 1 points local(i) (indices
+/// wrap) in their coordinates, in double, into the rows of gradient_target (2 moment_count(D)
+/// rows of n doubles, any contents before): dM_mu/dx_k at grad[mu * n + k], dM_mu/dy_k at
+/// grad[(moment_count(D) + mu) * n + k]. False, and the gradients incomplete, when a coordinate
+/// is not finite. Each part of the rows is cleared just before its first chunk adds to it, while
+/// the chunk's part is in the cache, not in a pass of its own.
+template <class Scheme, int D, class Local>
+bool gradient_scheme(const Local& local, std::size_t n, double* grad, isa level = detected_isa()) {
+    constexpr int m = Scheme::support;
+    if (level > detected_isa()) level = isa::baseline;
+    chunk_frame<m> frame;
+    std::size_t cleared = 0;  // rows[.. cleared) are cleared
+    for (std::size_t start = 0; start < n; start += frame_chunk) {
+        const std::size_t rest = n - start;
+        const int count = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
+        fill_frame(frame, local, n, start, count);
+        if (!frame_finite<baseline_vector>(frame, count + m - 1)) return false;
+        // The chunk adds to the points start .. start + count + m - 2 (mod n).
+        const std::size_t reach = start + static_cast<std::size_t>(count + m - 1);
+        const std::size_t clear_to = reach < n ? reach : n;
+        for (int row = 0; row < 2 * moment_count(D); ++row)
+            for (std::size_t k = cleared; k < clear_to; ++k) grad[static_cast<std::size_t>(row) * n + k] = 0;
+        cleared = clear_to;
+        const gradient_target target{grad, n, start, moment_count(D)};
+        gradient_jobs<Scheme>(frame, count, target, level, std::make_integer_sequence<int, D + 1>{});
+    }
+    return true;
+}
+
+/// The terms of moment_shift<D> that are not zero for every r, in the order it sums them
+/// (for each moment mu, the lower moments nu it depends on, the highest power of r last).
+template <int D>
+struct shift_terms {
+    static constexpr int size() {
+        int n = 0;
+        for (int d = 0; d <= D; ++d)
+            for (int q = 0; q <= d; ++q) n += (d - q + 1) * (q + 1) - 1;
+        return n;
+    }
+    int mu[size() > 0 ? size() : 1] = {};
+    int nu[size() > 0 ? size() : 1] = {};
+
+    constexpr shift_terms() {
+        int t = 0;
+        for (int d = 0; d <= D; ++d)
+            for (int q = 0; q <= d; ++q) {
+                const int p = d - q;
+                for (int e = moment_index(p, q) - 1; e >= 0; --e) {
+                    const int i = table_program::degree_of(e) - (e - table_program::first_moment(table_program::degree_of(e)));
+                    const int j = e - table_program::first_moment(table_program::degree_of(e));
+                    if (i <= p && j <= q) {
+                        mu[t] = moment_index(p, q);
+                        nu[t] = e;
+                        ++t;
+                    }
+                }
+            }
+    }
+};
+
+template <int D>
+inline constexpr shift_terms<D> shift_terms_of{};
+
+/// sum[mu] += weight(mu, nu) * row nu at k, for the shift's terms e...
+template <int D, class V, int... e>
+SUBMOMENTS_KERNEL_INLINE void add_shift_terms(const double* const* row, std::size_t k,
+                                              const moment_shift<D, double>& shift, V* sum,
+                                              std::integer_sequence<int, e...>) {
+    constexpr const shift_terms<D>& terms = shift_terms_of<D>;
+    const auto add = [&](int mu, int nu) SUBMOMENTS_INLINE_LAMBDA {
+        V v;
+        load(v, row[nu] + k);
+        sum[mu] += shift.weight[mu][nu] * v;
+    };
+    (add(terms.mu[e], terms.nu[e]), ...);
+}
+
+/// sum[mu] = row mu at k, for every moment (a pack, so that sum[...] can be registers).
+template <class V, int... mu>
+SUBMOMENTS_KERNEL_INLINE void load_rows(const double* const* row, std::size_t k, V* sum,
+                                        std::integer_sequence<int, mu...>) {
+    (load(sum[mu], row[mu] + k), ...);
+}
+
+/// out[mu] = sum[mu], and probe += sum[mu] - sum[mu] (NaN for a value that is not finite).
+template <int W, class V, int... mu>
+SUBMOMENTS_KERNEL_INLINE void store_rows(const V* sum, double (*out)[W], V& probe, std::integer_sequence<int, mu...>) {
+    ((probe += sum[mu] - sum[mu]), ...);
+    (store(sum[mu], out[mu]), ...);
+}
+
+/// The last pass: out[k].dx[mu] and out[k].dy[mu] (arrays of T) from the rows of
+/// gradient_scheme, shifted from the reference point to the origin (`shift`), W points at a
+/// time. False when one is not finite in double.
+template <int D, class V, class T, class Point>
+SUBMOMENTS_KERNEL_INLINE bool finish_rows(const double* rows, std::size_t n, const moment_shift<D, double>& shift,
+                                          Point* out) {
+    constexpr int W = lanes_of<V>;
+    constexpr int count = moment_count(D);
+    V probe{};  // v - v is 0 for finite v, NaN otherwise
+    alignas(64) double shifted[2][count][W];
+    const double* row[2][count];
+    for (int axis = 0; axis < 2; ++axis)
+        for (int mu = 0; mu < count; ++mu) row[axis][mu] = rows + static_cast<std::size_t>(axis * count + mu) * n;
+    std::size_t k = 0;
+    for (; k + W <= n; k += W) {
+        for (int axis = 0; axis < 2; ++axis) {
+            V sum[count];
+            load_rows(row[axis], k, sum, std::make_integer_sequence<int, count>{});
+            add_shift_terms<D>(row[axis], k, shift, sum, std::make_integer_sequence<int, shift_terms<D>::size()>{});
+            store_rows<W>(sum, shifted[axis], probe, std::make_integer_sequence<int, count>{});
+        }
+        for (int j = 0; j < W; ++j)
+            for (int mu = 0; mu < count; ++mu) {
+                out[k + j].dx[mu] = static_cast<T>(shifted[0][mu][j]);
+                out[k + j].dy[mu] = static_cast<T>(shifted[1][mu][j]);
+            }
+    }
+    double tail = 0;
+    for (; k < n; ++k) {
+        for (int axis = 0; axis < 2; ++axis) {
+            double local[count];
+            double moved[count];
+            for (int mu = 0; mu < count; ++mu) local[mu] = row[axis][mu][k];
+            shift.apply(local, moved);
+            for (int mu = 0; mu < count; ++mu) {
+                tail += moved[mu] - moved[mu];
+                (axis == 0 ? out[k].dx : out[k].dy)[mu] = static_cast<T>(moved[mu]);
+            }
+        }
+    }
+    double lanes[W];
+    store(probe, lanes);
+    for (int j = 0; j < W; ++j) tail += lanes[j];
+    return tail == 0;
+}
+
+template <int D, class T, class Point>
+bool finish_rows_baseline(const double* rows, std::size_t n, const moment_shift<D, double>& shift, Point* out) {
+    return finish_rows<D, baseline_vector, T>(rows, n, shift, out);
+}
+
+#if SUBMOMENTS_X86_DISPATCH
+template <int D, class T, class Point>
+[[gnu::target("avx2,fma")]] bool finish_rows_avx2(const double* rows, std::size_t n,
+                                                  const moment_shift<D, double>& shift, Point* out) {
+    return finish_rows<D, vec4d, T>(rows, n, shift, out);
+}
+#endif
+
+/// finish_rows for the widest instruction set the CPU has (AVX2 also where there is AVX-512:
+/// the pass is bound by memory).
+template <int D, class T, class Point>
+bool gradient_rows_to_points(const double* rows, std::size_t n, const moment_shift<D, double>& shift, Point* out) {
+#if SUBMOMENTS_X86_DISPATCH
+    if (detected_isa() >= isa::avx2) return finish_rows_avx2<D, T>(rows, n, shift, out);
+#endif
+    return finish_rows_baseline<D, T>(rows, n, shift, out);
+}
+
+SUBMOMENTS_VECTOR_CODE_END
+
+}  // namespace submoments::detail
