@@ -1,9 +1,11 @@
-// The compiled mode's chunk kernels for the avx2 instruction set (detail/compiled.hpp), on
-// the builds that dispatch to it.
+// The compiled mode's chunk kernels (moments, gradients, run-time schemes) for the avx2
+// instruction set (detail/compiled.hpp), on the builds that dispatch to it.
 #include <submoments/detail/dispatch.hpp>
 
 #if SUBMOMENTS_X86_DISPATCH
 #define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION template
 #define SUBMOMENTS_DETAIL_KERNEL_ISA avx2
 #include <submoments/detail/compiled.hpp>
+#include <submoments/detail/compiled_gradients.hpp>
+#include <submoments/detail/compiled_runtime.hpp>
 #endif

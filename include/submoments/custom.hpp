@@ -25,6 +25,10 @@
 
 #include "detail/nearest_double.hpp"
 #include "detail/runtime_kernel.hpp"
+
+#if defined(SUBMOMENTS_COMPILED)
+#include "detail/compiled_runtime.hpp"  // the kernels are in the library submoments::compiled
+#endif
 #include "extrusion.hpp"
 #include "gradient.hpp"
 #include "rational.hpp"

@@ -29,6 +29,10 @@
 #include "detail/points.hpp"
 #include "detail/shift.hpp"
 #include "detail/table_gradient.hpp"
+
+#if defined(SUBMOMENTS_COMPILED)
+#include "detail/compiled_gradients.hpp"  // the kernels are in the library submoments::compiled
+#endif
 #include "schemes.hpp"
 #include "status.hpp"
 
