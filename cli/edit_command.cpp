@@ -80,12 +80,18 @@ bool parse_drag(const std::string& value, drag& d, std::string& error) {
         return false;
     }
     const std::string k = value.substr(0, colon);
-    if (k.empty() || k.size() > 9 || !std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (k.empty() || !std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; })) {
         error = "--drag " + quoted(value) + ": the point number " + quoted(k) +
                 " is not a whole number (K:X,Y, K counted from 0)";
         return false;
     }
-    d.index = static_cast<std::size_t>(std::stoul(k));
+    const std::string digits = k.substr(std::min(k.find_first_not_of('0'), k.size() - 1));  // "007" is 7
+    constexpr std::size_t most_digits = 9;  // below a billion: std::stoul cannot overflow
+    if (digits.size() > most_digits) {
+        error = "--drag " + quoted(value) + ": the point number " + quoted(k) + " is too large";
+        return false;
+    }
+    d.index = static_cast<std::size_t>(std::stoul(digits));
     std::vector<mpq_class> xy;
     if (!parse_option_numbers("--drag", value.substr(colon + 1), xy, error)) return false;
     if (xy.size() != 2) {
@@ -288,6 +294,11 @@ bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& err
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         if (only_files || arg.size() < 2 || arg[0] != '-') {
+            // An empty FILE would read as "none given", the paper's whale.
+            if (arg.empty()) {
+                error = "an empty FILE argument: give a point file, or - for standard input";
+                return false;
+            }
             if (file_given) {
                 error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
                 return false;
@@ -374,7 +385,8 @@ std::string edit_usage() {
            "little as possible (least squares, to first order) so that the kept moments are\n"
            "again those of the curve before the drag. In double precision. Prints the edited\n"
            "control points, one \"x y\" per line, each number the shortest that reads back as\n"
-           "the same double: a point file for submoments itself.\n"
+           "the same double: a point file for submoments itself. FILE holds one curve: a\n"
+           "file of several (separated by --- lines) is refused.\n"
            "\n" +
            option_help("--drag K:X,Y", "move control point K (counted from 0, in the order of the file) to X,Y; "
                                        "X and Y as in a point file (1.5, -2, 1/3); give it again for more points") +
@@ -422,8 +434,8 @@ int edit_command(int argc, char** argv) {
     // preserve_moments edits one curve.
     if (input.curve_sizes.size() > 1) {
         complain(source + "edit moves the points of one curve, and the input has " +
-                 std::to_string(input.curve_sizes.size()) + " (separated by \"" + std::string(curve_separator) +
-                 "\" lines)");
+                 std::to_string(input.curve_sizes.size()) + " curves (separated by \"" +
+                 std::string(curve_separator) + "\" lines)");
         return exit_bad_input;
     }
     std::vector<point> reference(input.points.size());

@@ -63,6 +63,11 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         if (only_files || arg.size() < 2 || arg[0] != '-') {
+            // An empty FILE would read as "none given", the paper's whale.
+            if (arg.empty()) {
+                error = "an empty FILE argument: give a point file, or - for standard input";
+                return false;
+            }
             if (file_given) {
                 error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
                 return false;

@@ -985,6 +985,8 @@ def check_edit():
     code, default, err = run(["edit", "--drag", "3:0.6,0.5"])
     code2, from_file, err2 = run(["edit", "--drag", "3:0.6,0.5", whale_file])
     check(code == 0 and code2 == 0 and default == from_file, f"edit without a file: {default!r} vs {from_file!r}")
+    code, zeros, err = run(["edit", "--drag", "003:0.6,0.5"])
+    check(code == 0 and zeros == default, f"--drag 003: exit {code}, {err!r}")
     code, out, err = run(["--scheme", "cubic-bspline"], default)
     check(code == 0 and err == "" and out.startswith("cubic-bspline: 5 control points"), f"piped: {out!r} {err!r}")
 
@@ -1050,7 +1052,8 @@ def check_edit():
         (["--drag", "3:100,100"], None, "edit: the kept moments could not be restored under cubic-bspline"),
         (["--drag", "0:1,1", "-"], "0 0\n1 0\n3 0\n", "edit: the curve encloses zero area under cubic-bspline"),
         (["--drag", "0:1,1", "-"], "0 0\n1 0\n1 1\n---\n5 5\n6 5\n6 6\n",
-         "edit moves the points of one curve, and the input has 2"),
+         'edit moves the points of one curve, and the input has 2 curves (separated by "---" lines)'),
+        (["--drag", "1:1,1", ""], None, "an empty FILE argument: give a point file, or - for standard input"),
         (["--drag", "0:1,1", "-"], "0 0\n1 x\n", 'line 2: expected two numbers, got "1 x"'),
         (["--drag", "1:1,2", "--svg", os.path.join(WORK, "no-such-dir", "x.svg")], None, 'cannot write "'),
     ]:
@@ -1063,7 +1066,8 @@ def check_edit():
         check(not os.path.exists(svg), f"{full}: an SVG was written despite the error")
 
     code, out, err = run(["edit", "--help"])
-    check(code == 0 and out.startswith("usage: submoments edit") and "cubic-bspline" in out, "edit --help")
+    check(code == 0 and out.startswith("usage: submoments edit") and "cubic-bspline" in out
+          and "of several (separated by --- lines) is refused" in " ".join(out.split()), "edit --help")
     code, out, err = run(["--help"])
     check(code == 0 and "submoments edit --drag K:X,Y" in out, "submoments --help does not name edit")
 

@@ -104,4 +104,8 @@ TEST_CASE("parse_trace_options: one-line messages for what does not fit") {
     CHECK(error_for({"--scheme", "four-point", "--tension", "1/8"}) ==
           "unknown option \"--tension\" for trace (see submoments trace --help)");
     CHECK(error_for({"--scheme", "four-point", "a.txt", "b.txt"}) == "more than one input file: \"a.txt\" and \"b.txt\"");
+    // An empty FILE is not "none given" (the paper's whale).
+    const std::string empty_file = "an empty FILE argument: give a point file, or - for standard input";
+    CHECK(error_for({"--scheme", "four-point", ""}) == empty_file);
+    CHECK(error_for({"--scheme", "four-point", "--", ""}) == empty_file);
 }
