@@ -4,6 +4,7 @@
 #include "edit_svg.hpp"
 #include "number.hpp"
 #include "option_values.hpp"
+#include "output.hpp"
 #include "output_file.hpp"
 #include "points.hpp"
 #include "usage_text.hpp"
@@ -14,7 +15,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,34 +108,7 @@ bool parse_drag(const std::string& value, drag& d, std::string& error) {
     return true;
 }
 
-// The shortest text that reads back as the same double: 15, 16 or 17 significant digits.
-std::string round_trip(double v) {
-    char buffer[40];
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-        if (std::strtod(buffer, nullptr) == v) break;
-    }
-    return buffer;
-}
-
-std::string json_pair(const point& p) { return "[" + round_trip(p[0]) + ", " + round_trip(p[1]) + "]"; }
-
-std::string json_string(const std::string& s) {
-    std::string r = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-            r += buffer;
-        } else {
-            r += c;
-        }
-    }
-    return r + "\"";
-}
+std::string json_pair(const point& p) { return "[" + shortest(p[0]) + ", " + shortest(p[1]) + "]"; }
 
 // The kept words, in their order.
 std::vector<std::string> kept_list(const edit_options& o) {
@@ -253,15 +226,15 @@ edit_result edit_with(const edit_options& o, const std::vector<point>& reference
 
 std::string quantities_json(const std::optional<edit_quantities>& q) {
     if (!q) return "null";
-    return "{\"area\": " + round_trip(q->area) + ", \"centroid\": " + json_pair(q->centroid) +
-           ", \"mu20\": " + round_trip(q->mu20) + ", \"mu11\": " + round_trip(q->mu11) +
-           ", \"mu02\": " + round_trip(q->mu02) +
-           ", \"principal_angle\": " + (q->axes ? round_trip(q->principal_angle) : std::string("null")) + "}";
+    return "{\"area\": " + shortest(q->area) + ", \"centroid\": " + json_pair(q->centroid) +
+           ", \"mu20\": " + shortest(q->mu20) + ", \"mu11\": " + shortest(q->mu11) +
+           ", \"mu02\": " + shortest(q->mu02) +
+           ", \"principal_angle\": " + (q->axes ? shortest(q->principal_angle) : std::string("null")) + "}";
 }
 
 std::string points_text(const std::vector<point>& points) {
     std::string s;
-    for (const point& p : points) s += round_trip(p[0]) + " " + round_trip(p[1]) + "\n";
+    for (const point& p : points) s += shortest(p[0]) + " " + shortest(p[1]) + "\n";
     return s;
 }
 

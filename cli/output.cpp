@@ -10,24 +10,6 @@ std::string json_value(const quantity& v, bool exact) {
     return exact ? "\"" + v.exact + "\"" : seventeen_digits(v.value);
 }
 
-// A --name can hold any text: quotes, backslashes and control characters are escaped.
-std::string json_string(const std::string& text) {
-    std::string r = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-            r += buffer;
-        } else {
-            r += c;
-        }
-    }
-    return r + '"';
-}
-
 std::string joined(const std::vector<std::string>& items, const char* separator) {
     std::string r;
     for (const auto& item : items) r += (r.empty() ? "" : separator) + item;
@@ -61,6 +43,23 @@ std::string padded(std::string s, std::size_t width) {
 }
 
 }  // namespace
+
+std::string json_string(const std::string& text) {
+    std::string r = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            r += '\\';
+            r += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+            r += buffer;
+        } else {
+            r += c;
+        }
+    }
+    return r + '"';
+}
 
 std::string shortest(double v) {
     char buffer[32];

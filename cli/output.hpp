@@ -14,6 +14,9 @@ std::string shortest(double v);
 /// 17 significant digits, as in the JSON output.
 std::string seventeen_digits(double v);
 
+/// `text` as a JSON string, with quotes, backslashes and control characters escaped.
+std::string json_string(const std::string& text);
+
 /// One block per scheme: a header line (naming the number of curves when there are several),
 /// then area, centroid and the moments, one per line;
 /// in exact mode each value comes with its nearest double, and fractions longer than 100
