@@ -29,20 +29,6 @@ const char* const paper_whale = "0 0\n2 0\n2 1\n1/3 1/4\n0 1\n";
 
 using point = std::array<double, 2>;
 
-std::string builtin_names() {
-    std::string names;
-    submoments::for_each_scheme([&](auto tag) {
-        names += (names.empty() ? "" : ", ") + std::string(decltype(tag)::name);
-    });
-    return names;
-}
-
-bool known_scheme(const std::string& name) {
-    bool known = false;
-    submoments::for_each_scheme([&](auto tag) { known = known || name == decltype(tag)::name; });
-    return known;
-}
-
 const char* const keep_words = "area, centroid, second-moments";
 
 // "--keep area,centroid": the words, each once or more; at least one.
@@ -318,8 +304,8 @@ bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& err
             if (!take_value() || !parse_keep(value, o, error)) return false;
         } else if (arg == "--scheme") {
             if (!take_value()) return false;
-            if (!known_scheme(value)) {
-                error = "edit: unknown scheme " + quoted(value) + "; the schemes are " + builtin_names();
+            if (!is_builtin_scheme(value)) {
+                error = "edit: unknown scheme " + quoted(value) + "; the schemes are " + builtin_scheme_names();
                 return false;
             }
             o.scheme = value;
@@ -366,7 +352,8 @@ std::string edit_usage() {
            option_help("--keep WHAT", "what stays as it was, words separated by commas: area, centroid, "
                                       "second-moments (the central ones, hence the principal axes and moments); "
                                       "default all three") +
-           option_help("--scheme NAME", "the scheme of the curve: " + builtin_names() + " (default cubic-bspline)") +
+           option_help("--scheme NAME",
+                       "the scheme of the curve: " + builtin_scheme_names() + " (default cubic-bspline)") +
            option_help("--json", "one JSON object instead: \"points\", \"drags\" (index, from, to), \"status\", "
                                  "and the area, centroid, central second moments and principal angle "
                                  "\"before\", \"dragged\" (moved but not restored) and \"after\"") +

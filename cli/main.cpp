@@ -54,22 +54,7 @@ struct options {
 // The scheme is solved when the command runs: a family at another tension, or a mask.
 bool run_time(const options& o) { return o.tension_given || o.mask_given; }
 
-std::string builtin_names() {
-    std::string names;
-    submoments::for_each_scheme([&](auto tag) {
-        names += (names.empty() ? "" : ", ") + std::string(decltype(tag)::name);
-    });
-    return names;
-}
-
-std::string scheme_names() { return builtin_names() + ", all"; }
-
-std::string family_names() {
-    std::string names;
-    for (const auto& f : submoments::scheme_families())
-        names += (names.empty() ? "" : ", ") + std::string(f.name);
-    return names;
-}
+std::string scheme_names() { return builtin_scheme_names() + ", all"; }
 
 // The scheme names come from the registry of built-in schemes and the list of families.
 std::string usage() {
@@ -92,7 +77,7 @@ std::string usage() {
            "curve inside a counter-clockwise one is a hole. A 4 x 4 square with a hole, area 15:\n"
            "  printf '0 0\\n4 0\\n4 4\\n0 4\\n---\\n1 1\\n1 2\\n2 2\\n2 1\\n' | submoments --scheme linear\n"
            "\n" +
-           option_help("--scheme NAME", builtin_names() + ", or all (the default)") +
+           option_help("--scheme NAME", builtin_scheme_names() + ", or all (the default)") +
            option_help("--tension W", "with --scheme FAMILY: that family at tension W instead of its usual one, "
                                       "solved when the command runs; the families and usual tensions are " +
                                           families) +
@@ -118,11 +103,7 @@ std::string usage() {
            "standard error and nothing on standard output; 1 when the output cannot be written.\n";
 }
 
-bool known_scheme(const std::string& name) {
-    bool known = name == "all";
-    submoments::for_each_scheme([&](auto tag) { known = known || name == decltype(tag)::name; });
-    return known;
-}
+bool known_scheme(const std::string& name) { return name == "all" || is_builtin_scheme(name); }
 
 // A built-in scheme is chosen; none is when the scheme is solved at run time.
 bool selected(const options& o, std::string_view name) {

@@ -3,6 +3,9 @@
 #include "number.hpp"
 #include "points.hpp"
 
+#include <submoments/schemes.hpp>
+#include <submoments/solver/mask.hpp>
+
 namespace submoments_cli {
 namespace {
 
@@ -44,6 +47,27 @@ bool parse_option_numbers(std::string_view option, std::string_view text, std::v
         if (comma == std::string_view::npos) return true;
         start = comma + 1;
     }
+}
+
+std::string builtin_scheme_names() {
+    std::string names;
+    submoments::for_each_scheme([&](auto tag) {
+        names += (names.empty() ? "" : ", ") + std::string(decltype(tag)::name);
+    });
+    return names;
+}
+
+bool is_builtin_scheme(std::string_view name) {
+    bool known = false;
+    submoments::for_each_scheme([&](auto tag) { known = known || name == decltype(tag)::name; });
+    return known;
+}
+
+std::string family_names() {
+    std::string names;
+    for (const auto& f : submoments::scheme_families())
+        names += (names.empty() ? "" : ", ") + std::string(f.name);
+    return names;
 }
 
 }  // namespace submoments_cli

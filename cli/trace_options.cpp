@@ -11,13 +11,6 @@
 namespace submoments_cli {
 namespace {
 
-std::string family_names() {
-    std::string names;
-    for (const auto& f : submoments::scheme_families())
-        names += (names.empty() ? "" : ", ") + std::string(f.name);
-    return names;
-}
-
 // The family's tables hold exact rationals, so parse_rational cannot fail on them.
 mpq_class rational(std::string_view text) { return submoments::parse_rational(text).value_or(0); }
 

@@ -1,5 +1,5 @@
 // parse_option_number(s): --tension and --mask read numbers as the point files do, and their
-// messages name the option.
+// messages name the option; the scheme and family names that --scheme takes.
 #include "option_values.hpp"
 
 #include <catch2/catch.hpp>
@@ -80,4 +80,18 @@ TEST_CASE("parse_option_numbers: messages") {
     CHECK(list_error_for("1/4,x,1/4") == "--mask: \"x\" is not a number (an integer, a decimal or a fraction)");
     CHECK(list_error_for("1/4;3/4") == "--mask: \"1/4;3/4\" is not a number (an integer, a decimal or a fraction)");
     CHECK(list_error_for("1,1/0") == "--mask: \"1/0\" divides by zero");
+}
+
+TEST_CASE("scheme names: the built-in schemes in the registry's order, and the families") {
+    using submoments_cli::builtin_scheme_names;
+    using submoments_cli::family_names;
+    using submoments_cli::is_builtin_scheme;
+    CHECK(builtin_scheme_names() ==
+          "linear, chaikin, cubic-bspline, dual-three-point, four-point, dual-c2-four-point, six-point");
+    CHECK(family_names() == "dual-three-point, four-point, dual-c2-four-point, six-point");
+    CHECK(is_builtin_scheme("linear"));
+    CHECK(is_builtin_scheme("six-point"));
+    CHECK_FALSE(is_builtin_scheme("all"));
+    CHECK_FALSE(is_builtin_scheme("four"));
+    CHECK_FALSE(is_builtin_scheme(""));
 }
