@@ -19,8 +19,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace submoments_cli {
 namespace {
 
@@ -107,13 +105,13 @@ std::vector<std::string> kept_list(const edit_options& o) {
 
 // "area, centroid and second moments kept".
 std::string kept_sentence(const edit_options& o) {
-    std::vector<std::string> words;
-    if (o.keep_area) words.push_back("area");
-    if (o.keep_centroid) words.push_back("centroid");
-    if (o.keep_second_moments) words.push_back("second moments");
+    const std::vector<std::string> words = kept_list(o);
     std::string s;
-    for (std::size_t i = 0; i < words.size(); ++i)
-        s += (i == 0 ? "" : i + 1 == words.size() ? " and " : ", ") + words[i];
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        std::string word = words[i];
+        std::replace(word.begin(), word.end(), '-', ' ');  // "second-moments" reads "second moments"
+        s += (i == 0 ? "" : i + 1 == words.size() ? " and " : ", ") + word;
+    }
     return s + " kept";
 }
 
@@ -237,6 +235,75 @@ std::string edit_json(const edit_options& o, const std::vector<point>& reference
            std::to_string(r.points.size()) + ", \"drags\": [" + drags + "], \"points\": [" + points +
            "], \"before\": " + quantities_json(r.before) + ", \"dragged\": " + quantities_json(r.dragged) +
            ", \"after\": " + quantities_json(r.after) + "}\n";
+}
+
+// The curve to edit, in double: the one curve of `file` ("" for the paper's whale, "-" for
+// standard input).
+bool read_reference(const std::string& file, std::vector<point>& reference, std::string& error) {
+    point_list input;
+    if (file.empty() ? !parse_points(paper_whale, input, error) : !read_points(file, input, error)) return false;
+    const std::string source = !file.empty() && file != "-" ? file + ", " : "";
+    // preserve_moments edits one curve.
+    if (input.curve_sizes.size() > 1) {
+        error = source + "edit moves the points of one curve, and the input has " +
+                std::to_string(input.curve_sizes.size()) + " curves (separated by \"" +
+                std::string(curve_separator) + "\" lines)";
+        return false;
+    }
+    reference.resize(input.points.size());
+    for (std::size_t i = 0; i < reference.size(); ++i) {
+        reference[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
+        if (!(std::isfinite(reference[i][0]) && std::isfinite(reference[i][1]))) {
+            error = source + "line " + std::to_string(input.lines[i]) +
+                    ": a coordinate is too large for double precision, which the edit uses";
+            return false;
+        }
+    }
+    return true;
+}
+
+// Every dragged point is one of the curve's `n`, and at least one is left free.
+bool drags_fit(const edit_options& o, std::size_t n, std::string& error) {
+    for (const drag& d : o.drags)
+        if (d.index >= n) {
+            error = "--drag " + quoted(d.text) + ": there is no point " + std::to_string(d.index) + "; the " +
+                    std::to_string(n) +
+                    (n == 1 ? " point is numbered 0" : " points are numbered 0 to " + std::to_string(n - 1));
+            return false;
+        }
+    if (o.drags.size() == n) {
+        error = "edit: every control point is dragged (" + std::to_string(n) + " of " + std::to_string(n) +
+                "): none is left free to restore the kept moments";
+        return false;
+    }
+    return true;
+}
+
+// "whale.txt under cubic-bspline: control point 3 dragged to (0.6,0.5)", or "control points
+// 0 and 4 dragged".
+std::string picture_title(const edit_options& o) {
+    const std::string name = o.file.empty() ? std::string("the paper's whale")
+                             : o.file == "-" ? std::string("standard input")
+                                             : o.file.substr(o.file.find_last_of('/') + 1);
+    std::string which;
+    for (std::size_t i = 0; i < o.drags.size(); ++i)
+        which += (i == 0 ? "" : i + 1 == o.drags.size() ? " and " : ", ") + std::to_string(o.drags[i].index);
+    if (o.drags.size() > 1) return name + " under " + o.scheme + ": control points " + which + " dragged";
+    const std::string& text = o.drags[0].text;  // K:X,Y as given
+    return name + " under " + o.scheme + ": control point " + which + " dragged to (" +
+           text.substr(text.find(':') + 1) + ")";
+}
+
+edit_picture picture_of(const edit_options& o, const std::vector<point>& reference, const edit_result& r) {
+    edit_picture p;
+    p.title = picture_title(o);
+    p.kept = kept_sentence(o);
+    p.before = {reference, r.before_limit, *r.before};
+    p.after = {r.points, r.after_limit, *r.after};
+    p.has_dragged_only = r.dragged.has_value();
+    if (r.dragged) p.dragged_only = *r.dragged;
+    for (const drag& d : o.drags) p.dragged.push_back(d.index);
+    return p;
 }
 
 int write_out(const std::string& text) {
@@ -376,51 +443,11 @@ int edit_command(int argc, char** argv) {
     }
     if (o.help) return write_out(edit_usage());
 
-    std::string text = paper_whale;
-    if (!o.file.empty()) {
-        if (o.file == "-" && isatty(STDIN_FILENO))
-            std::fputs("submoments: reading points from the terminal; end with Ctrl-D (see --help)\n", stderr);
-        if (!read_text(o.file, text, error)) {
-            complain(error);
-            return exit_bad_input;
-        }
-    }
-    const std::string source = !o.file.empty() && o.file != "-" ? o.file + ", " : "";
-    point_list input;
-    if (!parse_points(text, input, error)) {
-        complain(source + error);
+    std::vector<point> reference;
+    if (!read_reference(o.file, reference, error) || !drags_fit(o, reference.size(), error)) {
+        complain(error);
         return exit_bad_input;
     }
-    // preserve_moments edits one curve.
-    if (input.curve_sizes.size() > 1) {
-        complain(source + "edit moves the points of one curve, and the input has " +
-                 std::to_string(input.curve_sizes.size()) + " curves (separated by \"" +
-                 std::string(curve_separator) + "\" lines)");
-        return exit_bad_input;
-    }
-    std::vector<point> reference(input.points.size());
-    for (std::size_t i = 0; i < reference.size(); ++i) {
-        reference[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
-        if (!(std::isfinite(reference[i][0]) && std::isfinite(reference[i][1]))) {
-            complain(source + "line " + std::to_string(input.lines[i]) +
-                     ": a coordinate is too large for double precision, which the edit uses");
-            return exit_bad_input;
-        }
-    }
-    const std::size_t n = reference.size();
-    for (const drag& d : o.drags)
-        if (d.index >= n) {
-            complain("--drag " + quoted(d.text) + ": there is no point " + std::to_string(d.index) + "; the " +
-                     std::to_string(n) + (n == 1 ? " point is numbered 0" : " points are numbered 0 to " +
-                                                                                std::to_string(n - 1)));
-            return exit_bad_input;
-        }
-    if (o.drags.size() == n) {
-        complain("edit: every control point is dragged (" + std::to_string(n) + " of " + std::to_string(n) +
-                 "): none is left free to restore the kept moments");
-        return exit_bad_input;
-    }
-
     edit_result r;
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
@@ -430,27 +457,9 @@ int edit_command(int argc, char** argv) {
         complain(r.error);
         return exit_bad_input;
     }
-
-    if (!o.svg.empty()) {
-        edit_picture p;
-        const std::string name = o.file.empty() ? std::string("the paper's whale")
-                                 : o.file == "-" ? std::string("standard input")
-                                                 : o.file.substr(o.file.find_last_of('/') + 1);
-        std::string which;
-        for (std::size_t i = 0; i < o.drags.size(); ++i)
-            which += (i == 0 ? "" : i + 1 == o.drags.size() ? " and " : ", ") + std::to_string(o.drags[i].index);
-        p.title = name + " under " + o.scheme + ": control point" + (o.drags.size() == 1 ? " " : "s ") + which +
-                  " dragged" + (o.drags.size() == 1 ? " to (" + o.drags[0].text.substr(o.drags[0].text.find(':') + 1) + ")" : "");
-        p.kept = kept_sentence(o);
-        p.before = {reference, r.before_limit, *r.before};
-        p.after = {r.points, r.after_limit, *r.after};
-        p.has_dragged_only = r.dragged.has_value();
-        if (r.dragged) p.dragged_only = *r.dragged;
-        for (const drag& d : o.drags) p.dragged.push_back(d.index);
-        if (!write_file(o.svg, edit_svg(p), error)) {
-            complain(error);
-            return exit_bad_input;
-        }
+    if (!o.svg.empty() && !write_file(o.svg, edit_svg(picture_of(o, reference, r)), error)) {
+        complain(error);
+        return exit_bad_input;
     }
     return write_out(o.json ? edit_json(o, reference, r) : points_text(r.points));
 }

@@ -27,8 +27,6 @@
 #include <type_traits>
 #include <vector>
 
-#include <unistd.h>
-
 namespace {
 
 using namespace submoments_cli;
@@ -349,19 +347,12 @@ int main(int argc, char** argv) {
         return exit_bad_input;
     }
 
-    if (o.file == "-" && isatty(STDIN_FILENO))
-        std::fputs("submoments: reading points from the terminal; end with Ctrl-D (see --help)\n", stderr);
-    std::string text;
-    if (!read_text(o.file, text, error)) {
+    point_list input;
+    if (!read_points(o.file, input, error)) {
         complain(error);
         return exit_bad_input;
     }
-    const std::string source = o.file_given && o.file != "-" ? o.file + ", " : "";
-    point_list input;
-    if (!parse_points(text, input, error)) {
-        complain(source + error);
-        return exit_bad_input;
-    }
+    const std::string source = o.file != "-" ? o.file + ", " : "";
 
     // The curves, one after the other as the file has them, exactly and in double.
     curve_list<mpq_class> exact;

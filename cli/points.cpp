@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <unistd.h>
+
 namespace submoments_cli {
 namespace {
 
@@ -177,6 +179,16 @@ bool read_text(const std::string& path, std::string& text, std::string& error) {
         return false;
     }
     return true;
+}
+
+bool read_points(const std::string& path, point_list& out, std::string& error) {
+    if (path == "-" && isatty(STDIN_FILENO))
+        std::fputs("submoments: reading points from the terminal; end with Ctrl-D (see --help)\n", stderr);
+    std::string text;
+    if (!read_text(path, text, error)) return false;
+    if (parse_points(text, out, error)) return true;
+    if (path != "-") error = path + ", " + error;
+    return false;
 }
 
 }  // namespace submoments_cli

@@ -35,6 +35,11 @@ bool parse_points(std::string_view text, point_list& out, std::string& error);
 /// `cannot read "name": reason`.
 bool read_text(const std::string& path, std::string& text, std::string& error);
 
+/// Reads and parses the point file `path` ("-" is standard input; reading a terminal, says on
+/// standard error how to end). On failure returns false and sets `error` to a one-line message,
+/// which starts with "PATH, " when the problem is in the points of a named file.
+bool read_points(const std::string& path, point_list& out, std::string& error);
+
 /// `text` quoted for a message: control characters shown as '?', texts longer than
 /// `limit` cut with "...". File names pass no limit: a cut name would not say which file.
 std::string quoted(std::string_view text, std::size_t limit = 60);
