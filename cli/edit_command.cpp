@@ -7,6 +7,7 @@
 #include "output.hpp"
 #include "output_file.hpp"
 #include "points.hpp"
+#include "svg_basics.hpp"
 #include "usage_text.hpp"
 
 #include <submoments/submoments.hpp>
@@ -144,19 +145,6 @@ std::optional<edit_quantities> quantities_of(const std::vector<point>& points) {
     return q;
 }
 
-// Points near the limit curve: `control` subdivided until it has a few hundred points (at
-// least three steps, fewer for very large inputs).
-template <class Scheme>
-std::vector<point> limit_of(std::vector<point> control) {
-    constexpr std::size_t wanted = 400, ceiling = 100000;
-    for (int steps = 0; steps < 12; ++steps) {
-        if (steps >= 3 && control.size() >= wanted) break;
-        if (2 * control.size() > ceiling) break;
-        control = submoments::subdivide<Scheme>(control);
-    }
-    return control;
-}
-
 struct edit_result {
     std::string error;  ///< "" on success
     std::vector<point> points;
@@ -202,8 +190,9 @@ edit_result edit_with(const edit_options& o, const std::vector<point>& reference
         return r;
     }
     if (draw) {
-        r.before_limit = limit_of<Scheme>(reference);
-        r.after_limit = limit_of<Scheme>(r.points);
+        const auto step = [](const std::vector<point>& points) { return submoments::subdivide<Scheme>(points); };
+        r.before_limit = svg_basics::limit_curve(reference, step);
+        r.after_limit = svg_basics::limit_curve(r.points, step);
     }
     return r;
 }

@@ -4,18 +4,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <string>
+#include <vector>
 
 namespace submoments_cli {
 namespace {
 
+using svg_basics::all_finite;
 using svg_basics::approx;
+using svg_basics::axis_overshoot;
+using svg_basics::box;
 using svg_basics::curve_color;
 using svg_basics::escaped;
 using svg_basics::fill_color;
 using svg_basics::moment_color;
 using svg_basics::num;
+using svg_basics::pi;
+using svg_basics::point_list;
 using svg_basics::polygon_color;
+using svg_basics::view;
 
 constexpr double width = 760, margin = 24, title_height = 64;
 constexpr double min_plot_height = 280, max_plot_height = 560;
@@ -23,38 +30,6 @@ constexpr double caption_height = 96;
 constexpr const char* drag_color = "#d35400";
 constexpr const char* before_color = "#7d98bb";  // the curve's colour, faded
 constexpr const char* move_color = "#555555";
-constexpr double axis_overshoot = 1.3;          // axes a little longer than the ellipse of equal inertia
-constexpr double pi = 3.14159265358979323846;
-
-struct box {
-    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-    void add(double x, double y) {
-        x0 = std::min(x0, x);
-        x1 = std::max(x1, x);
-        y0 = std::min(y0, y);
-        y1 = std::max(y1, y);
-    }
-    double width() const { return x1 - x0; }
-    double height() const { return y1 - y0; }
-};
-
-// World to screen: one scale on both axes, y up, the world's box centred on the screen's.
-struct view {
-    double scale = 1, cx = 0, cy = 0, sx = 0, sy = 0;
-    double x(double wx) const { return sx + (wx - cx) * scale; }
-    double y(double wy) const { return sy - (wy - cy) * scale; }
-};
-
-bool finite(const std::vector<std::array<double, 2>>& points) {
-    return std::all_of(points.begin(), points.end(),
-                       [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
-}
-
-std::string point_list(const std::vector<std::array<double, 2>>& points, const view& v) {
-    std::string s;
-    for (const auto& p : points) s += (s.empty() ? "" : " ") + num(v.x(p[0])) + "," + num(v.y(p[1]));
-    return s;
-}
 
 // The half-lengths of the drawn axes (major, minor) and the major axis's direction.
 struct axes {
@@ -173,94 +148,91 @@ double draw_legend(std::string& out, double top) {
     return y - top + line_height / 2 + 8;
 }
 
-}  // namespace
-
-std::string edit_svg(const edit_picture& p) {
-    std::string out;
-    const bool drawable = finite(p.before.control) && finite(p.before.limit) && finite(p.after.control) &&
-                          finite(p.after.limit);
-    box world;
-    add_curve(world, p.before);
-    add_curve(world, p.after);
-    const double room = width - 2 * margin;
-    const double plot_height =
-        world.width() > 0 ? std::clamp(world.height() / world.width() * room, min_plot_height, max_plot_height)
-                          : min_plot_height;
-    const double size = std::max(world.width(), world.height());
-
+// The plot's height and its map from the plane: both curves, their polygons and their axes
+// fill the frame below the title, with room for the marks and labels at the edge.
+struct plot_layout {
+    double height = min_plot_height;
     view v;
-    const double inner_x = room - 48, inner_y = plot_height - 48;  // room for the marks and labels at the edge
+};
+
+plot_layout layout_of(const box& world) {
+    plot_layout l;
+    const double room = width - 2 * margin;
+    if (world.width() > 0)
+        l.height = std::clamp(world.height() / world.width() * room, min_plot_height, max_plot_height);
+    const double inner_x = room - 48, inner_y = l.height - 48;
     const double extent = std::max(world.width() / inner_x, world.height() / inner_y);
-    v.scale = extent > 0 ? 1 / extent : 1;
-    v.cx = (world.x0 + world.x1) / 2;
-    v.cy = (world.y0 + world.y1) / 2;
-    v.sx = width / 2;
-    v.sy = title_height + plot_height / 2;
+    l.v.scale = extent > 0 ? 1 / extent : 1;
+    l.v.cx = (world.x0 + world.x1) / 2;
+    l.v.cy = (world.y0 + world.y1) / 2;
+    l.v.sx = width / 2;
+    l.v.sy = title_height + l.height / 2;
+    return l;
+}
 
-    out += "<rect class=\"frame\" x=\"" + num(margin) + "\" y=\"" + num(title_height) + "\" width=\"" + num(room) +
-           "\" height=\"" + num(plot_height) + "\" rx=\"6\" fill=\"none\" stroke=\"#e2e2e2\"/>\n";
-    if (drawable) {
-        // After, filled, under everything; before, dashed, over it.
-        out += "<polygon class=\"limit-curve after\" points=\"" + point_list(p.after.limit, v) + "\" fill=\"" +
-               fill_color + "\" stroke=\"" + curve_color + "\" stroke-width=\"2.2\" stroke-linejoin=\"round\"/>\n";
-        out += "<polygon class=\"limit-curve before\" points=\"" + point_list(p.before.limit, v) +
-               "\" fill=\"none\" stroke=\"" + before_color +
-               "\" stroke-width=\"1.6\" stroke-dasharray=\"6 4\" stroke-linejoin=\"round\"/>\n";
-        out += "<polygon class=\"control-polygon before\" points=\"" + point_list(p.before.control, v) +
-               "\" fill=\"none\" stroke=\"" + polygon_color +
-               "\" stroke-opacity=\"0.55\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
-        out += "<polygon class=\"control-polygon after\" points=\"" + point_list(p.after.control, v) +
-               "\" fill=\"none\" stroke=\"" + polygon_color + "\" stroke-width=\"1\"/>\n";
+// The limit curves and control polygons: after, filled, under everything; before, dashed, over it.
+void draw_curves(std::string& out, const edit_picture& p, const view& v) {
+    out += "<polygon class=\"limit-curve after\" points=\"" + point_list(p.after.limit, v) + "\" fill=\"" +
+           fill_color + "\" stroke=\"" + curve_color + "\" stroke-width=\"2.2\" stroke-linejoin=\"round\"/>\n";
+    out += "<polygon class=\"limit-curve before\" points=\"" + point_list(p.before.limit, v) +
+           "\" fill=\"none\" stroke=\"" + before_color +
+           "\" stroke-width=\"1.6\" stroke-dasharray=\"6 4\" stroke-linejoin=\"round\"/>\n";
+    out += "<polygon class=\"control-polygon before\" points=\"" + point_list(p.before.control, v) +
+           "\" fill=\"none\" stroke=\"" + polygon_color +
+           "\" stroke-opacity=\"0.55\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+    out += "<polygon class=\"control-polygon after\" points=\"" + point_list(p.after.control, v) +
+           "\" fill=\"none\" stroke=\"" + polygon_color + "\" stroke-width=\"1\"/>\n";
+}
 
-        // Where each point went: the dragged ones with an arrow, the others with a thin line.
-        std::vector<bool> dragged(p.after.control.size(), false);
-        for (std::size_t k : p.dragged)
-            if (k < dragged.size()) dragged[k] = true;
-        for (std::size_t k = 0; k < p.after.control.size() && k < p.before.control.size(); ++k) {
-            const double x0 = v.x(p.before.control[k][0]), y0 = v.y(p.before.control[k][1]);
-            const double x1 = v.x(p.after.control[k][0]), y1 = v.y(p.after.control[k][1]);
-            out += "<circle class=\"control-point before\" cx=\"" + num(x0) + "\" cy=\"" + num(y0) +
-                   "\" r=\"2.5\" fill=\"white\" stroke=\"" + polygon_color + "\" stroke-width=\"1\"/>\n";
-            if (!dragged[k] && std::hypot(x1 - x0, y1 - y0) >= 0.5)
-                out += "<line class=\"point-move\" x1=\"" + num(x0) + "\" y1=\"" + num(y0) + "\" x2=\"" + num(x1) +
-                       "\" y2=\"" + num(y1) + "\" stroke=\"" + move_color +
-                       "\" stroke-width=\"1.3\" stroke-dasharray=\"1.5 2\"/>\n";
-        }
-        for (std::size_t k = 0; k < p.after.control.size(); ++k)
-            if (!dragged[k])
-                out += "<circle class=\"control-point after\" cx=\"" + num(v.x(p.after.control[k][0])) + "\" cy=\"" +
-                       num(v.y(p.after.control[k][1])) + "\" r=\"2.8\" fill=\"" + polygon_color + "\"/>\n";
-
-        draw_axes(out, p.before.moments, v, true);
-        draw_axes(out, p.after.moments, v, false);
-
-        for (std::size_t k : p.dragged) {
-            if (k >= p.after.control.size() || k >= p.before.control.size()) continue;
-            const double x0 = v.x(p.before.control[k][0]), y0 = v.y(p.before.control[k][1]);
-            const double x1 = v.x(p.after.control[k][0]), y1 = v.y(p.after.control[k][1]);
-            draw_arrow(out, x0, y0, x1, y1);
-            out += "<circle class=\"dragged-point\" data-index=\"" + std::to_string(k) + "\" cx=\"" + num(x1) +
-                   "\" cy=\"" + num(y1) + "\" r=\"5\" fill=\"" + drag_color +
-                   "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
-            out += "<text class=\"point-label\" x=\"" + num(x1 + 8) + "\" y=\"" + num(y1 - 8) + "\" font-size=\"12\" fill=\"" +
-                   drag_color + "\">" + std::to_string(k) + "</text>\n";
-        }
-
-        const auto& b = p.before.moments.centroid;
-        const auto& a = p.after.moments.centroid;
-        out += "<circle class=\"centroid before\" cx=\"" + num(v.x(b[0])) + "\" cy=\"" + num(v.y(b[1])) +
-               "\" r=\"7\" fill=\"none\" stroke=\"" + moment_color + "\" stroke-width=\"1.5\"/>\n";
-        out += "<circle class=\"centroid after\" cx=\"" + num(v.x(a[0])) + "\" cy=\"" + num(v.y(a[1])) +
-               "\" r=\"3.5\" fill=\"" + moment_color + "\"/>\n";
-    } else {
-        out += "<text x=\"" + num(width / 2) + "\" y=\"" + num(title_height + plot_height / 2) +
-               "\" text-anchor=\"middle\" font-size=\"12\">coordinates beyond double range</text>\n";
+// Where the free control points went: each from a hollow dot (before) along a thin line to a
+// filled one (after).
+void draw_free_points(std::string& out, const edit_picture& p, const std::vector<bool>& dragged, const view& v) {
+    for (std::size_t k = 0; k < p.after.control.size() && k < p.before.control.size(); ++k) {
+        const double x0 = v.x(p.before.control[k][0]), y0 = v.y(p.before.control[k][1]);
+        const double x1 = v.x(p.after.control[k][0]), y1 = v.y(p.after.control[k][1]);
+        out += "<circle class=\"control-point before\" cx=\"" + num(x0) + "\" cy=\"" + num(y0) +
+               "\" r=\"2.5\" fill=\"white\" stroke=\"" + polygon_color + "\" stroke-width=\"1\"/>\n";
+        if (!dragged[k] && std::hypot(x1 - x0, y1 - y0) >= 0.5)
+            out += "<line class=\"point-move\" x1=\"" + num(x0) + "\" y1=\"" + num(y0) + "\" x2=\"" + num(x1) +
+                   "\" y2=\"" + num(y1) + "\" stroke=\"" + move_color +
+                   "\" stroke-width=\"1.3\" stroke-dasharray=\"1.5 2\"/>\n";
     }
+    for (std::size_t k = 0; k < p.after.control.size(); ++k)
+        if (!dragged[k])
+            out += "<circle class=\"control-point after\" cx=\"" + num(v.x(p.after.control[k][0])) + "\" cy=\"" +
+                   num(v.y(p.after.control[k][1])) + "\" r=\"2.8\" fill=\"" + polygon_color + "\"/>\n";
+}
 
-    // The caption: a small table of the area, the centroid and the major axis before, after,
-    // and as the drag alone left them.
+// The dragged points: an arrow from where each was, a dot where it is, and its number.
+void draw_dragged_points(std::string& out, const edit_picture& p, const view& v) {
+    for (std::size_t k : p.dragged) {
+        if (k >= p.after.control.size() || k >= p.before.control.size()) continue;
+        const double x0 = v.x(p.before.control[k][0]), y0 = v.y(p.before.control[k][1]);
+        const double x1 = v.x(p.after.control[k][0]), y1 = v.y(p.after.control[k][1]);
+        draw_arrow(out, x0, y0, x1, y1);
+        out += "<circle class=\"dragged-point\" data-index=\"" + std::to_string(k) + "\" cx=\"" + num(x1) +
+               "\" cy=\"" + num(y1) + "\" r=\"5\" fill=\"" + drag_color + "\" stroke=\"white\" stroke-width=\"1.5\"/>\n";
+        out += "<text class=\"point-label\" x=\"" + num(x1 + 8) + "\" y=\"" + num(y1 - 8) + "\" font-size=\"12\" fill=\"" +
+               drag_color + "\">" + std::to_string(k) + "</text>\n";
+    }
+}
+
+// The centroids: a ring before, a dot after (inside the ring when the centroid is kept).
+void draw_centroids(std::string& out, const edit_picture& p, const view& v) {
+    const auto& b = p.before.moments.centroid;
+    const auto& a = p.after.moments.centroid;
+    out += "<circle class=\"centroid before\" cx=\"" + num(v.x(b[0])) + "\" cy=\"" + num(v.y(b[1])) +
+           "\" r=\"7\" fill=\"none\" stroke=\"" + moment_color + "\" stroke-width=\"1.5\"/>\n";
+    out += "<circle class=\"centroid after\" cx=\"" + num(v.x(a[0])) + "\" cy=\"" + num(v.y(a[1])) +
+           "\" r=\"3.5\" fill=\"" + moment_color + "\"/>\n";
+}
+
+// The caption below the plot at `top`: a small table of the area, the centroid and the major
+// axis before, after, and as the drag alone left them. `size` is that of the drawing, for
+// what counts as a rounding error of 0.
+void draw_caption(std::string& out, const edit_picture& p, double top, double size) {
     const double negligible = 1e-9 * (size > 0 ? size : 1);
-    const double row = 19, base = title_height + plot_height + 22;
+    const double row = 19, base = top + 22;
     const double column[] = {margin, margin + 200, margin + 320, margin + 520};
     const auto cell = [&](int c, int r, const std::string& text, const char* style) {
         out += "<text class=\"caption\" x=\"" + num(column[c]) + "\" y=\"" + num(base + r * row) +
@@ -279,19 +251,44 @@ std::string edit_svg(const edit_picture& p) {
     table_row(1, "before", p.before.moments, "");
     table_row(2, "after", p.after.moments, " font-weight=\"bold\"");
     if (p.has_dragged_only) table_row(3, "dragged, not restored", p.dragged_only, " fill=\"#777\"");
-    std::string legend;
-    const double legend_height = draw_legend(legend, title_height + plot_height + caption_height);
-    const double height = title_height + plot_height + caption_height + legend_height;
+}
 
-    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" + num(height) +
-           "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
-           "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    svg += "<text class=\"title\" x=\"" + num(margin) + "\" y=\"28\" font-size=\"17\">" + escaped(p.title) + "</text>\n";
-    svg += "<text class=\"kept\" x=\"" + num(margin) + "\" y=\"50\" font-size=\"13.5\" font-weight=\"bold\" fill=\"" +
-           moment_color + "\">" + escaped(p.kept) + "</text>\n";
-    return svg + out + legend + "</svg>\n";
+}  // namespace
+
+std::string edit_svg(const edit_picture& p) {
+    box world;
+    add_curve(world, p.before);
+    add_curve(world, p.after);
+    const plot_layout plot = layout_of(world);
+    const view& v = plot.v;
+
+    std::string out = "<rect class=\"frame\" x=\"" + num(margin) + "\" y=\"" + num(title_height) +
+                      "\" width=\"" + num(width - 2 * margin) + "\" height=\"" + num(plot.height) +
+                      "\" rx=\"6\" fill=\"none\" stroke=\"#e2e2e2\"/>\n";
+    if (all_finite(p.before.control) && all_finite(p.before.limit) && all_finite(p.after.control) &&
+        all_finite(p.after.limit)) {
+        std::vector<bool> dragged(p.after.control.size(), false);
+        for (std::size_t k : p.dragged)
+            if (k < dragged.size()) dragged[k] = true;
+        draw_curves(out, p, v);
+        draw_free_points(out, p, dragged, v);
+        draw_axes(out, p.before.moments, v, true);
+        draw_axes(out, p.after.moments, v, false);
+        draw_dragged_points(out, p, v);
+        draw_centroids(out, p, v);
+    } else {
+        out += "<text x=\"" + num(width / 2) + "\" y=\"" + num(title_height + plot.height / 2) +
+               "\" text-anchor=\"middle\" font-size=\"12\">coordinates beyond double range</text>\n";
+    }
+    draw_caption(out, p, title_height + plot.height, std::max(world.width(), world.height()));
+    std::string legend;
+    const double legend_height = draw_legend(legend, title_height + plot.height + caption_height);
+    const double height = title_height + plot.height + caption_height + legend_height;
+
+    return svg_basics::document_start(width, height) + "<text class=\"title\" x=\"" + num(margin) +
+           "\" y=\"28\" font-size=\"17\">" + escaped(p.title) + "</text>\n" + "<text class=\"kept\" x=\"" +
+           num(margin) + "\" y=\"50\" font-size=\"13.5\" font-weight=\"bold\" fill=\"" + moment_color + "\">" +
+           escaped(p.kept) + "</text>\n" + out + legend + "</svg>\n";
 }
 
 }  // namespace submoments_cli

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <limits>
 
 namespace submoments_cli {
 namespace {
@@ -16,12 +14,17 @@ constexpr double padding = 14, title_height = 40;
 constexpr int max_columns = 4;
 
 using svg_basics::approx;
+using svg_basics::axis_overshoot;
+using svg_basics::box;
 using svg_basics::curve_color;
 using svg_basics::escaped;
 using svg_basics::fill_color;
 using svg_basics::moment_color;
 using svg_basics::num;
+using svg_basics::pi;
+using svg_basics::point_list;
 using svg_basics::polygon_color;
+using svg_basics::view;
 
 // "17/16 ≈ 1.0625" when the exact value is short, otherwise the approximation alone.
 std::string caption_value(const quantity& v, bool exact) {
@@ -33,36 +36,8 @@ std::string caption_value(const quantity& v, bool exact) {
     return approx(v.value);
 }
 
-struct box {
-    double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
-    double x1 = -x0, y1 = -x0;
-    void add(double x, double y) {
-        x0 = std::min(x0, x); x1 = std::max(x1, x);
-        y0 = std::min(y0, y); y1 = std::max(y1, y);
-    }
-};
-
-// World to screen for one panel: same scale on both axes, y pointing up.
-struct view {
-    double scale = 1, cx = 0, cy = 0, sx = 0, sy = 0;
-    double x(double wx) const { return sx + (wx - cx) * scale; }
-    double y(double wy) const { return sy - (wy - cy) * scale; }
-};
-
 bool all_finite(const curve_list<double>& curves) {
-    return std::all_of(curves.begin(), curves.end(), [](const auto& pts) {
-        return std::all_of(pts.begin(), pts.end(),
-                           [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
-    });
-}
-
-std::string point_list(const std::vector<std::array<double, 2>>& pts, const view& v) {
-    std::string s;
-    for (const auto& p : pts) {
-        if (!s.empty()) s += ' ';
-        s += num(v.x(p[0])) + "," + num(v.y(p[1]));
-    }
-    return s;
+    return std::all_of(curves.begin(), curves.end(), [](const auto& pts) { return svg_basics::all_finite(pts); });
 }
 
 // One closed subpath per curve: "M x,y L x,y x,y ... Z M ...".
@@ -76,8 +51,6 @@ std::string path_data(const curve_list<double>& curves, const view& v) {
     }
     return d;
 }
-
-constexpr double axis_overshoot = 1.3;  // axes a little longer than the ellipse
 
 // What a panel shows, in world coordinates: polygon, curve and the drawn axes.
 box content_box(const panel& pn) {
@@ -119,7 +92,7 @@ void draw_panel(std::string& out, const panel& pn, double left, double top, doub
                           (!r.has_centroid || (std::isfinite(cx) && std::isfinite(cy)));
     if (drawable) {
         const box b = content_box(pn);
-        const double w = std::max(b.x1 - b.x0, 0.0), h = std::max(b.y1 - b.y0, 0.0);
+        const double w = std::max(b.width(), 0.0), h = std::max(b.height(), 0.0);
         const double room_x = cell_width - 2 * padding, room_y = plot_height - 2 * padding;
         view v;
         const double extent = std::max(w / room_x, h / room_y);
@@ -141,7 +114,7 @@ void draw_panel(std::string& out, const panel& pn, double left, double top, doub
                 out += "<circle class=\"control-point\" cx=\"" + num(v.x(p[0])) + "\" cy=\"" +
                        num(v.y(p[1])) + "\" r=\"2.5\" fill=\"" + polygon_color + "\"/>\n";
         if (axes.valid) {
-            const double deg = -axes.angle * 180 / 3.14159265358979323846;  // y is flipped
+            const double deg = -axes.angle * 180 / pi;  // y is flipped
             out += "<ellipse class=\"inertia-ellipse\" cx=\"" + num(v.x(ax)) + "\" cy=\"" +
                    num(v.y(ay)) + "\" rx=\"" + num(axes.major * v.scale) + "\" ry=\"" +
                    num(axes.minor * v.scale) + "\" transform=\"rotate(" + num(deg) + " " +
@@ -238,7 +211,7 @@ std::string svg_picture(std::string_view title, const std::vector<panel>& panels
     for (const panel& pn : panels) {
         if (!all_finite(pn.control) || !all_finite(pn.curve)) continue;
         const box b = content_box(pn);
-        const double w = b.x1 - b.x0, h = b.y1 - b.y0;
+        const double w = b.width(), h = b.height();
         const double room_x = cell_width - 2 * padding;
         const double needed = w > 0 ? h / w * room_x + 2 * padding : max_plot_height;
         plot_height = std::max(plot_height, std::min(needed, max_plot_height));
@@ -246,11 +219,7 @@ std::string svg_picture(std::string_view title, const std::vector<panel>& panels
     const double cell_height = plot_height + caption_height;
     const double width = columns * cell_width, height = title_height + rows * cell_height;
 
-    std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
-           num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
-           "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-    out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    std::string out = svg_basics::document_start(width, height);
     out += "<text class=\"title\" x=\"16\" y=\"27\" font-size=\"17\">" + escaped(title) + "</text>\n";
     for (int i = 0; i < cells; ++i) {
         const double left = (i % columns) * cell_width;

@@ -4,6 +4,7 @@
 // caption.
 
 #include "analysis.hpp"
+#include "svg_basics.hpp"
 
 #include <submoments/custom.hpp>
 #include <submoments/submoments.hpp>
@@ -24,18 +25,8 @@ struct panel {
     std::optional<submoments::mass_data<double>> mass;
 };
 
-/// Points close to the limit curve: the control polygon subdivided by `step` until it has a
-/// few hundred points (at least three steps, fewer for very large inputs).
-template <class Step>
-std::vector<std::array<double, 2>> limit_curve(std::vector<std::array<double, 2>> points, Step step) {
-    constexpr std::size_t wanted = 400, ceiling = 100000;
-    for (int step_count = 0; step_count < 12; ++step_count) {
-        if (step_count >= 3 && points.size() >= wanted) break;
-        if (2 * points.size() > ceiling) break;
-        points = step(points);
-    }
-    return points;
-}
+/// Points close to the limit curve of one control polygon (the trace's exhibits use it too).
+using svg_basics::limit_curve;
 
 /// Each curve of `control` subdivided by `step` as limit_curve does.
 template <class Step>
