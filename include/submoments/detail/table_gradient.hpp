@@ -5,7 +5,8 @@
 // to each facet, so its derivatives are c_j * P in the leaf y[e0 + j] and S times the product
 // of the other prefix factors in f_i. Per block they are summed into one vector per factor
 // position (x or y, offset 0 .. m-1: lane f holds facet f's part); the leaves' sums have
-// constant positions and stay in registers as the leaves do. The sums of a few blocks are
+// constant positions and stay in registers as the leaves do, and so do the first two prefix
+// factors' over each stretch of groups that shares them. The sums of a few blocks are
 // stored, then added to the rows of the control points they belong to (facet + offset), one
 // position at a time: adding each block's vectors to the rows directly would make every block
 // read what it has just stored at an address a few doubles away, which processors do not
@@ -67,8 +68,27 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
         // memory (see table_kernel.hpp).
         static_assert(d <= 3, "the prefix of a degree-3 moment has four factors");
         const auto position = [](int at) { return at < y_start ? at : at - y_start + m; };
+        // The table is sorted by offsets, so a run's groups come in long stretches with the
+        // same first factor: its derivative is summed in a register and added to its position
+        // once per stretch.
+        int first_at = program.prefix_of[begin].factor[0];
+        V first_sum{};
+        int second_at = program.prefix_of[begin].factor[d >= 1 ? 1 : 0];  // and for the second one
+        V second_sum{};
         for (std::size_t group = begin; group < end; ++group, coefficient += leaves) {
             const std::uint16_t* at = program.prefix_of[group].factor;
+            if (at[0] != first_at) {
+                g.add(position(first_at), first_sum);
+                first_sum = V{};
+                first_at = at[0];
+            }
+            if constexpr (d >= 1) {
+                if (at[1] != second_at) {
+                    g.add(position(second_at), second_sum);
+                    second_sum = V{};
+                    second_at = at[1];
+                }
+            }
             V f0;
             V f1{};
             V f2{};
@@ -89,24 +109,26 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
             add_leaf_derivatives<e0>(coefficient, product, leaf, std::make_integer_sequence<int, leaves>{});
             // The prefix factors, last first: `after` is the sum times the factors after them.
             if constexpr (d == 0) {
-                g.add(position(at[0]), sum);
+                first_sum += sum;
             } else if constexpr (d == 1) {
-                g.add(position(at[1]), V(sum * f0));
-                g.add(position(at[0]), V(sum * f1));
+                second_sum += sum * f0;
+                first_sum += sum * f1;
             } else if constexpr (d == 2) {
                 g.add(position(at[2]), V(sum * b1));
                 const V after = sum * f2;
-                g.add(position(at[1]), V(after * f0));
-                g.add(position(at[0]), V(after * f1));
+                second_sum += after * f0;
+                first_sum += after * f1;
             } else {
                 g.add(position(at[3]), V(sum * b2));
                 V after = sum * f3;
                 g.add(position(at[2]), V(after * b1));
                 after *= f2;
-                g.add(position(at[1]), V(after * f0));
-                g.add(position(at[0]), V(after * f1));
+                second_sum += after * f0;
+                first_sum += after * f1;
             }
         }
+        g.add(position(first_at), first_sum);
+        if constexpr (d >= 1) g.add(position(second_at), second_sum);
     }
 }
 
