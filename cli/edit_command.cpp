@@ -295,13 +295,6 @@ edit_picture picture_of(const edit_options& o, const std::vector<point>& referen
     return p;
 }
 
-int write_out(const std::string& text) {
-    std::string error;
-    if (write_standard_output(text, error)) return exit_ok;
-    complain(error);
-    return exit_output_failed;
-}
-
 }  // namespace
 
 bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& error) {
@@ -430,7 +423,7 @@ int edit_command(int argc, char** argv) {
         complain(error);
         return exit_bad_input;
     }
-    if (o.help) return write_out(edit_usage());
+    if (o.help) return print_output(edit_usage());
 
     std::vector<point> reference;
     if (!read_reference(o.file, reference, error) || !drags_fit(o, reference.size(), error)) {
@@ -450,7 +443,7 @@ int edit_command(int argc, char** argv) {
         complain(error);
         return exit_bad_input;
     }
-    return write_out(o.json ? edit_json(o, reference, r) : points_text(r.points));
+    return print_output(o.json ? edit_json(o, reference, r) : points_text(r.points));
 }
 
 }  // namespace submoments_cli

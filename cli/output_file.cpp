@@ -1,5 +1,6 @@
 #include "output_file.hpp"
 
+#include "command_status.hpp"
 #include "points.hpp"
 
 #include <cerrno>
@@ -21,6 +22,13 @@ bool write_standard_output(const std::string& text, std::string& error) {
     if (std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0) return true;
     error = std::string("cannot write the output: ") + std::strerror(errno);
     return false;
+}
+
+int print_output(const std::string& text) {
+    std::string error;
+    if (write_standard_output(text, error)) return exit_ok;
+    complain(error);
+    return exit_output_failed;
 }
 
 }  // namespace submoments_cli

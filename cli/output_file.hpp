@@ -12,4 +12,8 @@ bool write_file(const std::string& path, const std::string& text, std::string& e
 /// Writes `text` to standard output and flushes it; on failure returns false and sets `error`.
 bool write_standard_output(const std::string& text, std::string& error);
 
+/// Writes `text` to standard output: exit_ok, or exit_output_failed with its message on
+/// standard error.
+int print_output(const std::string& text);
+
 }  // namespace submoments_cli

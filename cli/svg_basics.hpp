@@ -65,6 +65,7 @@ struct box {
         y0 = std::min(y0, y);
         y1 = std::max(y1, y);
     }
+    bool empty() const { return !(x0 <= x1); }
     double width() const { return x1 - x0; }
     double height() const { return y1 - y0; }
 };

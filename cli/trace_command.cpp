@@ -62,13 +62,6 @@ std::string skipped_message(const trace_options& o, const std::vector<traced_ten
            " tensions, where the algebra gives no scheme of " + o.family + ": w = " + named + why;
 }
 
-int write_out(const std::string& text) {
-    std::string error;
-    if (write_standard_output(text, error)) return exit_ok;
-    complain(error);
-    return exit_output_failed;
-}
-
 }  // namespace
 
 int trace_command(int argc, char** argv) {
@@ -78,7 +71,7 @@ int trace_command(int argc, char** argv) {
         complain(error);
         return exit_bad_input;
     }
-    if (o.help) return write_out(trace_usage());
+    if (o.help) return print_output(trace_usage());
 
     std::string text = paper_whale;
     if (!o.file.empty()) {
@@ -109,7 +102,7 @@ int trace_command(int argc, char** argv) {
             return exit_bad_input;
         }
         const std::size_t n = input.points.size();
-        return write_out(o.json ? symbolic_json(o, n, f) : symbolic_text(o, n, f));
+        return print_output(o.json ? symbolic_json(o, n, f) : symbolic_text(o, n, f));
     }
 
     // The samples are evaluated in double, also in exact mode.
@@ -150,7 +143,7 @@ int trace_command(int argc, char** argv) {
         }
     }
     if (!skipped.empty()) complain(skipped);
-    return write_out(o.json ? trace_json(o, tensions) : trace_text(o, input.points.size(), tensions));
+    return print_output(o.json ? trace_json(o, tensions) : trace_text(o, input.points.size(), tensions));
 }
 
 }  // namespace submoments_cli

@@ -30,18 +30,7 @@ struct point {
     double x = 0, y = 0;
 };
 
-struct box {
-    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-    void add(double x, double y) {
-        x0 = std::min(x0, x);
-        x1 = std::max(x1, x);
-        y0 = std::min(y0, y);
-        y1 = std::max(y1, y);
-    }
-    bool empty() const { return !(x0 <= x1); }
-    double width() const { return x1 - x0; }
-    double height() const { return y1 - y0; }
-};
+using svg_basics::box;
 
 // World to screen: the same scale on both axes, y up, `world` centred in `screen`.
 struct view {

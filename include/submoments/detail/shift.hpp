@@ -12,36 +12,8 @@ constexpr int binomial(int n, int k) {
     return b;
 }
 
-/// The raw moments about the origin from those about the reference point r (both in the order
-/// of moment_index, p + q <= D).
-template <int D, class C>
-void shift_moments(const C (&local)[moment_count(D)], const C& rx, const C& ry, C (&out)[moment_count(D)]) {
-    C px[D + 1];  // powers r_x^i, r_y^i
-    C py[D + 1];
-    px[0] = 1;
-    py[0] = 1;
-    for (int i = 1; i <= D; ++i) {
-        px[i] = px[i - 1] * rx;
-        py[i] = py[i - 1] * ry;
-    }
-    for (int d = 0; d <= D; ++d) {
-        for (int q = 0; q <= d; ++q) {
-            const int p = d - q;
-            C sum = 0;
-            // Highest powers of r last: the local moments are the small terms.
-            for (int i = p; i >= 0; --i) {
-                for (int j = q; j >= 0; --j) {
-                    const C weight = C(binomial(p, i) * binomial(q, j)) * px[p - i] * py[q - j];
-                    sum += weight * local[moment_index(i, j)];
-                }
-            }
-            out[moment_index(p, q)] = sum;
-        }
-    }
-}
-
-/// shift_moments as a matrix, for shifting many sets of moments by the same r:
-/// out[mu] = sum over nu of weight[mu][nu] * local[nu], in shift_moments' order.
+/// The shift by r as a matrix, built once for many sets of moments:
+/// out[mu] = sum over nu of weight[mu][nu] * local[nu].
 template <int D, class C>
 struct moment_shift {
     C weight[moment_count(D)][moment_count(D)] = {};
@@ -63,14 +35,27 @@ struct moment_shift {
                             C(binomial(d - q, i) * binomial(q, j)) * px[d - q - i] * py[q - j];
     }
 
-    /// out = the shifted `local`; the highest powers of r last, as in shift_moments.
+    /// out = the shifted `local`: the highest powers of r last, since the local moments are
+    /// the small terms.
     void apply(const C (&local)[moment_count(D)], C (&out)[moment_count(D)]) const {
-        for (int mu = 0; mu < moment_count(D); ++mu) {
-            C sum = 0;
-            for (int nu = moment_count(D) - 1; nu >= 0; --nu) sum += weight[mu][nu] * local[nu];
-            out[mu] = sum;
+        for (int d = 0; d <= D; ++d) {
+            for (int q = 0; q <= d; ++q) {
+                const int p = d - q;
+                const int mu = moment_index(p, q);
+                C sum = 0;
+                for (int i = p; i >= 0; --i)
+                    for (int j = q; j >= 0; --j) sum += weight[mu][moment_index(i, j)] * local[moment_index(i, j)];
+                out[mu] = sum;
+            }
         }
     }
 };
+
+/// The raw moments about the origin from those about the reference point r (both in the order
+/// of moment_index, p + q <= D).
+template <int D, class C>
+void shift_moments(const C (&local)[moment_count(D)], const C& rx, const C& ry, C (&out)[moment_count(D)]) {
+    moment_shift<D, C>(rx, ry).apply(local, out);
+}
 
 }  // namespace submoments::detail

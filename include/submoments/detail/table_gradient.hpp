@@ -293,8 +293,9 @@ bool gradient_scheme(const Local& local, std::size_t n, double* grad, isa level 
     return true;
 }
 
-/// The terms of moment_shift<D> that are not zero for every r, in the order it sums them
-/// (for each moment mu, the lower moments nu it depends on, the highest power of r last).
+/// The terms of moment_shift<D> that are not zero for every r but the moment's own, in the order
+/// apply() sums them (for each moment mu, the lower moments nu it depends on, the highest power
+/// of r last).
 template <int D>
 struct shift_terms {
     static constexpr int size() {
@@ -311,15 +312,13 @@ struct shift_terms {
         for (int d = 0; d <= D; ++d)
             for (int q = 0; q <= d; ++q) {
                 const int p = d - q;
-                for (int e = moment_index(p, q) - 1; e >= 0; --e) {
-                    const int i = table_program::degree_of(e) - (e - table_program::first_moment(table_program::degree_of(e)));
-                    const int j = e - table_program::first_moment(table_program::degree_of(e));
-                    if (i <= p && j <= q) {
+                for (int i = p; i >= 0; --i)
+                    for (int j = q; j >= 0; --j) {
+                        if (i == p && j == q) continue;  // the moment itself, weight 1
                         mu[t] = moment_index(p, q);
-                        nu[t] = e;
+                        nu[t] = moment_index(i, j);
                         ++t;
                     }
-                }
             }
     }
 };
