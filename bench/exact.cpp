@@ -52,7 +52,7 @@ void register_degrees(std::integer_sequence<int, D...>) {
 const registrar exact_benchmarks([] {
     submoments::for_each_scheme([](auto scheme) {
         using Scheme = decltype(scheme);
-        register_degrees<Scheme>(std::make_integer_sequence<int, Scheme::max_degree + 1>{});
+        register_degrees<Scheme>(std::make_integer_sequence<int, Scheme::exact_max_degree + 1>{});
     });
 });
 

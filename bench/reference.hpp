@@ -58,8 +58,9 @@ std::vector<long double> reference_moments(const std::vector<std::array<T, 2>>& 
                 long double prefix = 0;
                 int previous = -1;
                 for (std::uint32_t t = Table::term_begin[mu]; t < Table::term_begin[mu + 1]; ++t) {
-                    const auto& o = Table::term_offsets[t];
-                    if (previous < 0 || !std::equal(o, o + width - 1, Table::term_offsets[previous])) {
+                    const std::uint8_t* o = Table::term_offsets + t * Table::term_width;
+                    if (previous < 0 ||
+                        !std::equal(o, o + width - 1, Table::term_offsets + previous * Table::term_width)) {
                         prefix = 1;
                         for (int i = 0; i <= p; ++i) prefix *= xk[o[i]];
                         for (int i = 0; i < q; ++i) prefix *= yk[o[p + 1 + i]];

@@ -204,14 +204,15 @@ scheme_report analyse_run_time_at(const run_time_scheme& s, const curve_list<T>&
 
 }  // namespace detail
 
-/// Moments with p + q <= degree (0 <= degree <= Scheme::max_degree) of the region bounded by
+/// Moments with p + q <= degree (0 <= degree <= Scheme::max_degree, or exact_max_degree for
+/// mpq_class) of the region bounded by
 /// the `Scheme` curves on the control points `curves` together (at least one curve, none
 /// empty, all finite), T = double or mpq_class; at degree 3 also OpenCV's descriptors, and
 /// with `extrude` the prism's mass properties. Only what is asked for is evaluated, so a
 /// moment of a higher degree cannot overflow and spoil the others.
 template <class Scheme, class T, int D = 0>
 scheme_report analyse(const curve_list<T>& curves, int degree, const extent<T>* extrude = nullptr) {
-    if constexpr (D < Scheme::max_degree) {
+    if constexpr (D < submoments::detail::max_degree_for<Scheme, T>) {
         if (degree > D) return analyse<Scheme, T, D + 1>(curves, degree, extrude);
     }
     return detail::analyse_at<Scheme, D>(curves, extrude);

@@ -137,10 +137,12 @@ bool combination_fits(const options& o, std::string& error) {
                 std::to_string(run_time_max_degree);
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        if (error.empty() && selected(o, scheme::name) && o.degree > scheme::max_degree)
-            error = "--degree " + std::to_string(o.degree) + " is beyond the tables of " +
-                    std::string(scheme::name) + ", which go up to degree " +
-                    std::to_string(scheme::max_degree) +
+        const int top = o.exact ? scheme::exact_max_degree : scheme::max_degree;
+        if (error.empty() && selected(o, scheme::name) && o.degree > top)
+            error = "--degree " + std::to_string(o.degree) + " is beyond the " + (o.exact ? "exact " : "") +
+                    "tables of " + std::string(scheme::name) + ", which go up to degree " + std::to_string(top) +
+                    (o.exact && top < scheme::max_degree ? " (without --exact: " + std::to_string(scheme::max_degree) + ")"
+                                                         : "") +
                     (o.scheme == "all" ? "; choose a --scheme that has them" : "");
     });
     return error.empty();

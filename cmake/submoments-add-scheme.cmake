@@ -2,7 +2,7 @@
 #
 #   submoments_add_scheme(TARGET tgt NAME name
 #                         (FAMILY family TENSION w | MASK a0,..,am)
-#                         [DEGREE d] [NAMESPACE ns])
+#                         [DEGREE d] [EXACT_DEGREE e] [NAMESPACE ns])
 #
 # runs submoments-generate (the target submoments::generate) at build time, writing
 # <stem>.hpp (the tag ns::<stem> with its double table) and <stem>_exact.hpp (its exact table,
@@ -15,6 +15,8 @@
 #   TENSION    ... at this tension, an integer or a fraction such as 1/10
 #   MASK       or the mask a0 .. am itself: a CMake list or one comma-separated string
 #   DEGREE     the largest moment degree p + q in the tables, 0 to 4 (default 2)
+#   EXACT_DEGREE  the exact table's, at most DEGREE (default DEGREE): exact tables grow fast
+#              with the degree and the support (the six-point scheme's would be 31 MB at 3)
 #   NAMESPACE  the tag's namespace (default submoments_schemes)
 #
 # Call it in the CMakeLists.txt that defines tgt (an executable or a library with sources).
@@ -23,7 +25,7 @@
 # with add_subdirectory/FetchContent of the submoments sources when GMP is found.
 
 function(submoments_add_scheme)
-  cmake_parse_arguments(PARSE_ARGV 0 _scheme "" "TARGET;NAME;FAMILY;TENSION;DEGREE;NAMESPACE" "MASK")
+  cmake_parse_arguments(PARSE_ARGV 0 _scheme "" "TARGET;NAME;FAMILY;TENSION;DEGREE;EXACT_DEGREE;NAMESPACE" "MASK")
   if(_scheme_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "submoments_add_scheme: unexpected arguments \"${_scheme_UNPARSED_ARGUMENTS}\".")
   endif()
@@ -76,6 +78,13 @@ function(submoments_add_scheme)
   if(NOT _scheme_DEGREE MATCHES "^[0-4]$")
     message(FATAL_ERROR "submoments_add_scheme: DEGREE is 0 to 4, not \"${_scheme_DEGREE}\".")
   endif()
+  if(NOT DEFINED _scheme_EXACT_DEGREE)
+    set(_scheme_EXACT_DEGREE ${_scheme_DEGREE})
+  endif()
+  if(NOT _scheme_EXACT_DEGREE MATCHES "^[0-4]$" OR _scheme_EXACT_DEGREE GREATER _scheme_DEGREE)
+    message(FATAL_ERROR "submoments_add_scheme: EXACT_DEGREE is 0 to DEGREE (${_scheme_DEGREE}), "
+      "not \"${_scheme_EXACT_DEGREE}\".")
+  endif()
 
   # The scheme: a family at a tension, or a mask.
   if(DEFINED _scheme_FAMILY AND DEFINED _scheme_MASK)
@@ -108,6 +117,7 @@ function(submoments_add_scheme)
   add_custom_command(
     OUTPUT ${_headers}
     COMMAND submoments::generate ${_scheme_arguments} --degree ${_scheme_DEGREE}
+            --exact-degree ${_scheme_EXACT_DEGREE}
             --name ${_scheme_NAME} --namespace ${_scheme_NAMESPACE} --out ${_dir}
     DEPENDS submoments::generate
     COMMENT "Generating the submoments scheme ${_scheme_NAMESPACE}::${_stem}"

@@ -4,6 +4,7 @@
 #include <submoments/version.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -93,7 +94,7 @@ std::string close_namespace(const scheme_spec& scheme) { return "\n}  // namespa
 const char* global_form_doc =
     "//\n"
     "// The global form, free of the per-facet gauge. With n control points (x[k], y[k]),\n"
-    "// indices taken mod n (any n >= 1), and o = term_offsets[t]:\n"
+    "// indices taken mod n (any n >= 1), and o = term_offsets + t * term_width:\n"
     "//   M_{p,q} = sum_{k=0}^{n-1} sum_{t=term_begin[mu]}^{term_begin[mu+1]-1} c_t\n"
     "//             * x[k+o[0]] * .. * x[k+o[p]] * y[k+o[p+1]] * .. * y[k+o[p+q+1]]\n"
     "// where mu = (p+q)(p+q+1)/2 + q orders the moments m00, m10, m01, m20, m11, m02, ...\n"
@@ -105,14 +106,29 @@ void write_layout(std::ostream& out, const global_table& t) {
     out << "    static constexpr std::size_t term_count = " << t.term_count() << ";\n";
     std::vector<std::size_t> begin(t.term_begin.begin(), t.term_begin.end());
     number_pool::write_list(out, "    ", "std::uint32_t", "term_begin", begin);
-    out << "    static constexpr std::uint8_t term_offsets[term_count][term_width] = {";
-    const std::size_t width = static_cast<std::size_t>(t.width());
-    for (std::size_t i = 0; i < t.term_count(); ++i) {
-        out << (i % 6 == 0 ? "\n        " : " ") << "{";
-        for (std::size_t s = 0; s < width; ++s) out << (s ? ", " : "") << int(t.term_offsets[i * width + s]);
-        out << "},";
+    // One string literal of octal escapes, a byte per offset: a compiler reads it as one token,
+    // where a list of numbers is two tokens per offset (the six-point table has 86 640 offsets).
+    out << "    // term t's offsets are term_offsets[t * term_width .. (t + 1) * term_width)\n";
+    out << "    static constexpr std::uint8_t term_offsets[term_count * term_width + 1] =";
+    std::string line;
+    for (const std::uint8_t offset : t.term_offsets) {
+        char escape[8];
+        std::snprintf(escape, sizeof escape, "\\%o", static_cast<unsigned>(offset));
+        if (line.size() + std::strlen(escape) > 96) {
+            out << "\n        \"" << line << "\"";
+            line.clear();
+        }
+        line += escape;
     }
-    out << "\n    };\n";
+    out << "\n        \"" << line << "\";\n";
+}
+
+/// The forms of degrees 0 .. d.
+std::vector<submoments::solver::degree_forms> forms_to(const solved_scheme& solved, int d) {
+    std::vector<submoments::solver::degree_forms> forms;
+    for (const auto& f : solved.forms)
+        if (f.degree <= d) forms.push_back(f);
+    return forms;
 }
 
 }  // namespace
@@ -121,9 +137,10 @@ std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
     const global_table t = submoments::solver::lay_out(solved.forms, solved.support());
     std::ostringstream out;
     out << banner(scheme, solved, "The scheme tag and its moment coefficients in double") << global_form_doc
-        << "// Each c_t is term_coefficients[t], the double nearest to the exact rational in\n"
-           "// "
-        << scheme.stem << "_exact.hpp (ties to even), written as a hex-float literal.\n\n"
+        << "// Each c_t is term_coefficients[t], the double nearest to the exact rational (ties to\n"
+           "// even), written as a hex-float literal; the exact rationals of degrees 0 .. exact_max_degree\n"
+           "// are in "
+        << scheme.stem << "_exact.hpp.\n\n"
         << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n#include <string_view>\n\n" << open_namespace(scheme);
     mpz_class mask_denominator = 1;
     for (const auto& a : solved.mask)
@@ -137,7 +154,9 @@ std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
         << (scheme.tension.empty() ? "  // no tension parameter" : "") << "\n";
     out << "    static constexpr int support = " << solved.support() << ";  // control points per facet (m)\n";
     out << "    static constexpr int arity = " << solved.arity() << ";  // 2: binary, 3: ternary, ...\n";
-    out << "    static constexpr int max_degree = " << t.max_degree << ";\n";
+    out << "    static constexpr int max_degree = " << t.max_degree << ";  // of the double table\n";
+    out << "    // of the exact table (mpq_class points); above it only double, float and long double\n";
+    out << "    static constexpr int exact_max_degree = " << scheme.exact_max_degree << ";\n";
     out << "    // m when the facets are uniform B-spline pieces of order m, else 0\n";
     out << "    static constexpr int bspline_order = " << submoments::bspline_order(solved.mask) << ";\n";
     out << "    // the SUBMOMENTS_VERSION this was generated for; the evaluators check it\n";
@@ -164,11 +183,13 @@ std::string tag_header(const scheme_spec& scheme, const solved_scheme& solved) {
 }
 
 std::string exact_header(const scheme_spec& scheme, const solved_scheme& solved) {
-    const global_table t = submoments::solver::lay_out(solved.forms, solved.support());
+    // The first terms of the tag's table, in its order: the layout goes degree by degree.
+    const global_table t = submoments::solver::lay_out(forms_to(solved, scheme.exact_max_degree), solved.support());
     std::ostringstream out, body;
     number_pool pool;
     out << banner(scheme, solved, "Exact moment coefficients")
-        << "//\n// The global form of " << scheme.stem << ".hpp, with c_t = number(term_numerator[t]) /\n"
+        << "//\n// The global form of " << scheme.stem << ".hpp to degree " << scheme.exact_max_degree
+        << " (exact_max_degree), with c_t = number(term_numerator[t]) /\n"
         << "// number(degree_denominator[p+q]) exactly.\n\n"
         << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"" << scheme.stem << ".hpp\"\n\n"
         << open_namespace(scheme) << "struct " << scheme.stem << "::exact {\n";
@@ -196,12 +217,13 @@ std::string tensor_header(const scheme_spec& scheme, const solved_scheme& solved
            "// A entry = number(tensor_numerator[e]) / number(tensor_denominator[d]); X likewise.\n\n"
         << "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n#include <string_view>\n\n"
         << "namespace submoments_tensors {\n\nstruct " << scheme.stem << " {\n";
-    const int max_degree = solved.forms.back().degree;
+    const auto forms = forms_to(solved, scheme.exact_max_degree);
+    const int max_degree = forms.back().degree;
     body << "    static constexpr std::string_view name = \"" << scheme.name << "\";\n";
     body << "    static constexpr int support = " << solved.support() << ";\n";
     body << "    static constexpr int max_degree = " << max_degree << ";\n";
     std::vector<std::size_t> begin{0}, a, x, a_den, x_den;
-    for (const auto& f : solved.forms) {
+    for (const auto& f : forms) {
         for (const auto& n : f.tensor.numerators) a.push_back(pool.add(n));
         for (const auto& n : f.gauge.numerators) x.push_back(pool.add(n));
         a_den.push_back(pool.add(f.tensor.denominator));
@@ -215,7 +237,7 @@ std::string tensor_header(const scheme_spec& scheme, const solved_scheme& solved
     number_pool::write_list(body, "    ", "std::uint32_t", "gauge_denominator", x_den);
     body << "    // gauge_index[d][0 .. d+1]: the full index (0-based) where A^(d) vanishes.\n";
     body << "    static constexpr std::uint8_t gauge_index[max_degree + 1][max_degree + 2] = {";
-    for (const auto& f : solved.forms) {
+    for (const auto& f : forms) {
         body << "\n        {";
         for (int s = 0; s < max_degree + 2; ++s)
             body << (s ? ", " : "")

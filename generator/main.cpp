@@ -7,6 +7,7 @@
 #include <submoments/solver/mask.hpp>
 #include <submoments/solver/scheme.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,15 +20,17 @@
 namespace {
 
 const char* usage =
-    "usage: submoments-generate --out DIR [--tensors DIR] [--scheme NAME]... [--degree D]\n"
+    "usage: submoments-generate --out DIR [--tensors DIR] [--scheme NAME]... [--degree D] [--exact-degree E]\n"
     "       submoments-generate (--family NAME --tension W | --mask a0,..,am) --name NAME\n"
-    "                           --namespace NS --out DIR [--tensors DIR] [--degree D]\n"
+    "                           --namespace NS --out DIR [--tensors DIR] [--degree D] [--exact-degree E]\n"
     "\n"
     "The first form writes the built-in schemes (all, or those named) and the registry\n"
     "builtin.hpp; the second one scheme of your own: DIR/NAME.hpp declares the tag NS::NAME,\n"
     "which every evaluator takes like a built-in one, and DIR/NAME_exact.hpp its exact table\n"
     "(for mpq_class points). --tensors also writes the paper's per-facet tensors (test data).\n"
-    "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own).\n"
+    "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own); the exact\n"
+    "table and the tensors only to E <= D (default: D, or a built-in scheme's own), since\n"
+    "exact tables grow fast with the degree. Every degree is solved and verified exactly.\n"
     "Weights and tensions are integers or fractions such as -1/16.\n";
 
 std::string family_names() {
@@ -69,7 +72,28 @@ struct options {
     std::string out_dir, tensor_dir, mask_text, family, tension, name, space;
     std::vector<std::string> wanted;
     int degree = -1;
+    int exact_degree = -1;
 };
+
+int parse_degree(const std::string& option, const std::string& d) {
+    if (d.size() != 1 || d[0] < '0' || d[0] > '4') fail(option + " takes 0 to 4, not \"" + d + "\"");
+    return d[0] - '0';
+}
+
+void check_degrees(const generator::scheme_spec& s) {
+    if (s.exact_max_degree > s.max_degree)
+        fail("--exact-degree " + std::to_string(s.exact_max_degree) + " is above the degree of " + s.name + ", " +
+             std::to_string(s.max_degree));
+}
+
+/// Applies --degree and --exact-degree to a built-in scheme's own degrees.
+void set_degrees(const options& o, generator::scheme_spec& s) {
+    if (o.degree >= 0) {
+        s.max_degree = o.degree;
+        s.exact_max_degree = std::min(s.exact_max_degree, o.degree);
+    }
+    if (o.exact_degree >= 0) s.exact_max_degree = o.exact_degree;
+}
 
 options parse(int argc, char** argv) {
     options o;
@@ -87,11 +111,9 @@ options parse(int argc, char** argv) {
         else if (arg == "--tension") o.tension = value();
         else if (arg == "--name") o.name = value();
         else if (arg == "--namespace") o.space = value();
-        else if (arg == "--degree") {
-            const std::string d = value();
-            if (d.size() != 1 || d[0] < '0' || d[0] > '4') fail("--degree takes 0 to 4, not \"" + d + "\"");
-            o.degree = d[0] - '0';
-        } else if (arg == "--help" || arg == "-h") {
+        else if (arg == "--degree") o.degree = parse_degree(arg, value());
+        else if (arg == "--exact-degree") o.exact_degree = parse_degree(arg, value());
+        else if (arg == "--help" || arg == "-h") {
             std::cout << usage << "Families: " << family_names() << ".\n";
             std::exit(0);
         } else fail("unknown option \"" + arg + "\"\n" + usage);
@@ -114,7 +136,9 @@ generator::scheme_spec custom_scheme(const options& o) {
     s.stem = stem;
     s.name = o.name;
     s.space = o.space;
-    s.max_degree = o.degree < 0 ? 2 : o.degree;
+    s.max_degree = s.exact_max_degree = o.degree < 0 ? 2 : o.degree;
+    if (o.exact_degree >= 0) s.exact_max_degree = o.exact_degree;
+    check_degrees(s);
     if (!o.family.empty()) {
         if (!o.mask_text.empty()) fail("give --family and --tension, or --mask, not both");
         const submoments::scheme_family* family = submoments::find_family(o.family);
@@ -163,7 +187,8 @@ int main(int argc, char** argv) {
         for (auto s : builtin) {
             bool take = o.wanted.empty();
             for (const auto& w : o.wanted) take = take || w == s.stem || w == s.name;
-            if (o.degree >= 0) s.max_degree = o.degree;
+            set_degrees(o, s);
+            check_degrees(s);
             if (take) schemes.push_back(s);
         }
     }

@@ -17,7 +17,8 @@ struct scheme_spec {
     std::string description;  ///< one line for the tag's documentation
     std::string tension;      ///< "1/32", or "" for a scheme without tension
     std::vector<mpq_class> mask;  ///< a_0 .. a_m, as given (the solver trims zero ends)
-    int max_degree = 0;       ///< tables are written for d = 0 .. max_degree
+    int max_degree = 0;       ///< double tables are written for d = 0 .. max_degree
+    int exact_max_degree = 0; ///< exact tables and tensors for d = 0 .. exact_max_degree (<= max_degree)
 };
 
 /// The built-in schemes, in the order the library lists them. Add a scheme here (a mask, or a

@@ -91,7 +91,7 @@ struct tag_terms {
         return gradient_scheme<Scheme, D>(local, n, grad);
     }
     std::size_t begin(int mu) const { return Scheme::term_begin[mu]; }
-    const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets[t]; }
+    const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets + t * Scheme::term_width; }
     double coefficient(std::size_t t) const { return Scheme::term_coefficients[t]; }
     const exact_form_view& exact_form() const { return exact_view_of<Scheme>(); }
 };
@@ -237,8 +237,8 @@ moment_gradients<T, D> gradients_with(const Terms& terms, const Points& points) 
 /// near the curve), and mpq_class (exact; include rational.hpp). Allocates the result.
 template <class Scheme, int D, class Points, class = detail::enable_if_range<Points>>
 auto moment_gradient(const Points& points) {
-    detail::check_degree<Scheme, D>();
     using T = detail::coordinate_t<Points>;
+    detail::check_degree<Scheme, D, T>();
     return detail::gradients_with<T, D>(detail::tag_terms<Scheme>{}, points);
 }
 
@@ -250,7 +250,7 @@ template <class Scheme, int D, class Points, class T = detail::coordinate_t<Poin
           class = detail::enable_if_range<Points>>
 status moment_gradient(const Points& points, point_gradient<T, D>* out,
                        std::vector<detail::gradient_compute<T>>& scratch) {
-    detail::check_degree<Scheme, D>();
+    detail::check_degree<Scheme, D, T>();
     return detail::gradients_into<T, D>(detail::tag_terms<Scheme>{}, points, out, scratch);
 }
 

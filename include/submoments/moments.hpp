@@ -92,7 +92,8 @@ moment_set<T, D> moment_set_of(const T* values) {
 /// applied to the closed control polygon `points`.
 ///
 /// @tparam Scheme one of the scheme tags (schemes.hpp).
-/// @tparam D      the largest degree p + q, at most Scheme::max_degree (a static_assert says so).
+/// @tparam D      the largest degree p + q, at most Scheme::max_degree, and for mpq_class points
+///   at most Scheme::exact_max_degree (a static_assert says so).
 /// @param[in] points the control points in order along the curve: a contiguous range
 ///   (std::vector, std::array, a span) of std::array<T, 2>, of a struct with data members x and
 ///   y (b2Vec2, glm::dvec2) or with accessors x() and y() (Eigen::Vector2d); or, with eigen.hpp,

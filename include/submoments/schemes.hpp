@@ -9,7 +9,9 @@
 /// Every tag has
 ///   - `name`: the command-line name, e.g. "cubic-bspline";
 ///   - `support`: m, the number of consecutive control points that determine one facet;
-///   - `max_degree`: the largest moment degree p + q its tables hold;
+///   - `max_degree`: the largest moment degree p + q its double table holds (every tag: 3);
+///   - `exact_max_degree`: the same for its exact table (mpq_class points): max_degree, except
+///     six_point's, 2 (its exact degree-3 table would be 31 MB);
 ///   - `tension`: the tension parameter as an exact fraction, e.g. "1/32" ("" when none);
 ///   - `bspline_order`: m when its facets are uniform B-spline pieces, else 0;
 /// and its double table (the generated arrays `mask_numerators`, `term_begin`, ...).

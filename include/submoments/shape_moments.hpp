@@ -115,11 +115,12 @@ result<shape_moment_set<T>> shape_moments_from(const local_moments<C, 3>& local)
     return fits ? R(std::move(r)) : R(status::non_finite_input);
 }
 
-template <class Scheme>
+template <class Scheme, class T>
 constexpr void check_shape_degree() {
-    static_assert(Scheme::max_degree >= 3,
+    static_assert(max_degree_for<Scheme, T> >= 3,
                   "submoments: shape_moments needs the moments of degree 3, beyond this scheme's "
-                  "tables (Scheme::max_degree < 3; six_point's stop at degree 2)");
+                  "tables for these coordinates (Scheme::max_degree, or for mpq_class "
+                  "Scheme::exact_max_degree, is below 3; six_point's exact table stops at degree 2)");
 }
 
 }  // namespace detail
@@ -129,8 +130,9 @@ constexpr void check_shape_degree() {
 /// cv::HuMoments give for a contour, for the limit curve itself instead of a polygon that
 /// approximates it.
 ///
-/// @tparam Scheme a scheme tag with tables of degree 3: every built-in tag except six_point,
-///   for which this is a compile error (a static_assert says so).
+/// @tparam Scheme a scheme tag with tables of degree 3: every built-in tag, except six_point for
+///   mpq_class points (its exact table stops at degree 2), which is a compile error (a
+///   static_assert says so).
 /// @return a result<shape_moment_set<T>>, positive area for either orientation (see
 ///   shape_moment_set). Status as for central_moments(): no_points when empty; non_finite_input
 ///   when a coordinate is NaN or infinite or a value overflows T; zero_area when there is no area
@@ -143,9 +145,9 @@ constexpr void check_shape_degree() {
 /// digits), so those four have double's relative accuracy.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto shape_moments(const Points& points) {
-    detail::check_shape_degree<Scheme>();
     using T = detail::coordinate_t<Points>;
-    if constexpr (Scheme::max_degree >= 3) {
+    detail::check_shape_degree<Scheme, T>();
+    if constexpr (detail::max_degree_for<Scheme, T> >= 3) {
         return detail::shape_moments_from<T>(detail::evaluate_local<Scheme, 3>(points));
     } else {  // only the static_assert's message, no errors from the evaluation after it
         return result<shape_moment_set<T>>(status::no_table);

@@ -152,9 +152,9 @@ def moment_keys(degree):
 
 def check_json():
     for degree in (0, 1, 2, 3):
-        schemes = [s for s in SCHEMES if not (degree == 3 and s == "six-point")]
         for mode in (["--exact"], []):
-            for scheme in schemes:
+            # the six-point scheme's exact table stops at degree 2, its double table does not
+            for scheme in [s for s in SCHEMES if not (degree == 3 and mode and s == "six-point")]:
                 args = mode + ["--scheme", scheme, "--degree", str(degree)]
                 code, out, err = run(args + ["--json"], WHALE)
                 check(code == 0, f"{args}: exit {code}: {err}")
@@ -185,9 +185,8 @@ def check_json():
                     for token in tokens:
                         check(token == "%.17g" % float(token), f"{args}: {token} is not %.17g")
         # all schemes, one object per line, in order
-        if degree <= 2:
-            objs = run_json(["--degree", str(degree)], WHALE)
-            check([o["scheme"] for o in objs] == SCHEMES, f"--scheme all: {[o['scheme'] for o in objs]}")
+        objs = run_json(["--degree", str(degree)], WHALE)
+        check([o["scheme"] for o in objs] == SCHEMES, f"--scheme all: {[o['scheme'] for o in objs]}")
 
     # Zero area: centroid and central moments are null, and the object says why.
     for mode in (["--exact"], []):
@@ -256,6 +255,11 @@ def check_bad_input():
         (["--scheme", "loop"], WHALE, 'unknown scheme "loop"; the schemes are linear, chaikin,'),
         (["--scheme"], WHALE, "--scheme needs a value"),
         (["--degree", "9"], WHALE, "--degree 9 is beyond the tables of linear, which go up to degree 3"),
+        (["--exact", "--scheme", "six-point", "--degree", "3"], WHALE,
+         "--degree 3 is beyond the exact tables of six-point, which go up to degree 2 (without --exact: 3)"),
+        (["--exact", "--degree", "3"], WHALE,
+         "--degree 3 is beyond the exact tables of six-point, which go up to degree 2 (without --exact: 3); "
+         "choose a --scheme that has them"),
         (["--degree", "two"], WHALE, '--degree expects a whole number, got "two"'),
         (["--frobnicate"], WHALE, 'unknown option "--frobnicate"'),
         # the whole name, however long: a shortened name would not say which file

@@ -174,7 +174,7 @@ TEST_CASE("central_moments: the binomial formula on the raw moments, up to degre
     std::mt19937_64 rng(77);
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        constexpr int D = scheme::max_degree;
+        constexpr int D = scheme::exact_max_degree;  // rational points
         for (std::size_t n : {1u, 3u, 7u, 12u}) {
             auto p = test::random_rational_polygon(rng, n);
             if (n == 1) p.push_back({p[0][0] + 1, p[0][1]});  // something with area: n = 2

@@ -148,7 +148,7 @@ TEST_CASE("custom: run-time forms equal the built-in tables at the default tensi
             CHECK(t.area_terms == S::term_begin[1] - S::term_begin[0]);
             const auto view = s.exact_form();
             for (std::size_t k = 0; k < S::term_begin[sm::detail::moment_count(2)]; ++k) {
-                for (int slot = 0; slot < 4; ++slot) REQUIRE(view.offsets(k)[slot] == S::term_offsets[k][slot]);
+                for (int slot = 0; slot < 4; ++slot) REQUIRE(view.offsets(k)[slot] == S::term_offsets[k * S::term_width + slot]);
             }
             const auto p = test::random_rational_polygon(rng, 7);
             require_same_moments<2>(sm::moments<2>(s, p), sm::moments<S, 2>(p));

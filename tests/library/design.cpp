@@ -45,7 +45,7 @@ TEST_CASE("affine_moments: the image's moments from the moments alone equal thos
     std::mt19937_64 rng(91);
     sm::for_each_scheme([&](auto tag) {
         using S = decltype(tag);
-        constexpr int D = S::max_degree < 3 ? S::max_degree : 3;
+        constexpr int D = S::exact_max_degree < 3 ? S::exact_max_degree : 3;  // rational points
         int negative = 0;
         for (int trial = 0; trial < 4; ++trial) {
             const auto p = test::random_rational_polygon(rng, 7);

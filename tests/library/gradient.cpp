@@ -80,7 +80,7 @@ TEST_CASE("moment_gradient: exact gradients satisfy Euler's and the translation 
     std::mt19937_64 rng(71);
     sm::for_each_scheme([&](auto tag) {
         using S = decltype(tag);
-        constexpr int D = S::max_degree < 3 ? S::max_degree : 3;
+        constexpr int D = S::exact_max_degree < 3 ? S::exact_max_degree : 3;  // rational points
         for (std::size_t n : {1u, 3u, 8u, 13u}) {
             const auto p = test::random_rational_polygon(rng, n);
             const auto g = sm::moment_gradient<S, D>(p);

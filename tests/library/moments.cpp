@@ -237,8 +237,8 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         REQUIRE(f2);
         CHECK(std::fabs((*f2)(2, 0)) <= 1e-14f * 625);
 #if SUBMOMENTS_TEST_RATIONAL
-        const auto e2 = sm::moments<scheme, scheme::max_degree>(test::to_rational(two));
-        for (int d = 0; d <= scheme::max_degree; ++d)
+        const auto e2 = sm::moments<scheme, scheme::exact_max_degree>(test::to_rational(two));
+        for (int d = 0; d <= scheme::exact_max_degree; ++d)
             for (int q = 0; q <= d; ++q) CHECK((*e2)(d - q, q) == 0);
 #endif
         // n < m: the doubled sequence is the same curve run twice.

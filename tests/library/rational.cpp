@@ -150,7 +150,7 @@ TEST_CASE("rational: moments(subdivide(P)) == moments(P) exactly, every scheme a
     std::mt19937_64 rng(61);
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        constexpr int D = scheme::max_degree;
+        constexpr int D = scheme::exact_max_degree;
         for (std::size_t n : {1u, 2u, 3u, 5u, 8u}) {
             const auto p = test::random_rational_polygon(rng, n);
             const auto a = sm::moments<scheme, D>(p);
@@ -204,7 +204,7 @@ TEST_CASE("rational: translation, rotation, reversal and scaling follow the form
     std::mt19937_64 rng(63);
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        constexpr int D = scheme::max_degree < 3 ? scheme::max_degree : 3;
+        constexpr int D = scheme::exact_max_degree < 3 ? scheme::exact_max_degree : 3;
         const auto p = test::random_rational_polygon(rng, 7);
         const auto m = sm::moments<scheme, D>(p);
         REQUIRE(m);
@@ -341,7 +341,7 @@ TEST_CASE("rational: many distinct prime denominators, exact and fast") {
     // Every scheme: invariance under subdivision, which keeps the denominators distinct.
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        constexpr int D = scheme::max_degree;
+        constexpr int D = scheme::exact_max_degree;
         const auto p = test::prime_denominator_polygon(12, 211);
         const auto a = sm::moments<scheme, D>(p);
         const auto b = sm::moments<scheme, D>(sm::subdivide<scheme>(p));

@@ -407,7 +407,7 @@ TEST_CASE("shape_moments: double agrees with the exact values far from the origi
     const auto p = test::translated(test::random_star(rng, 17), 3e6, -4e6);
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        if constexpr (scheme::max_degree >= 3) {
+        if constexpr (scheme::exact_max_degree >= 3) {  // rational points too
             INFO(scheme::name);
             const auto d = sm::shape_moments<scheme>(p);
             const auto e = sm::shape_moments<scheme>(test::to_rational(p));

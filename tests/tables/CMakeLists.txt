@@ -21,14 +21,16 @@ if(TARGET submoments-generate)
       -DCHECKED_IN=${PROJECT_SOURCE_DIR}/include/submoments/tables
       -DCHECKED_IN_TENSORS=${PROJECT_SOURCE_DIR}/tests/tables/data
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
-  # Two minutes is the budget for regenerating every table; sanitizers slow the solver down.
+  # About three minutes alone (the six-point scheme's degree 3 takes nearly all of it), seven
+  # next to the other tests on two cores: budgeted at twenty; sanitizers slow the solver down.
+  # The largest cost: ctest starts it first.
   if(SUBMOMENTS_SANITIZE)
-    set(_regeneration_budget 600)
+    set(_regeneration_budget 1800)
   else()
-    set(_regeneration_budget 120)
+    set(_regeneration_budget 1200)
   endif()
   set_tests_properties(tables.regenerated_equal_checked_in PROPERTIES
-    LABELS slow TIMEOUT ${_regeneration_budget})
+    LABELS slow TIMEOUT ${_regeneration_budget} COST 1000)
 
   # Masks that are not binary schemes the solver handles: a clear error, no table.
   function(submoments_rejects name mask message)

@@ -70,9 +70,9 @@ TEST_CASE("global form: equals the per-facet tensor summed over facets, for ever
 TEST_CASE("global form: terms are normalised and sorted as the layout says", "[tables]") {
     for (const auto& s : all_schemes()) {
         INFO(s.stem);
-        CHECK(s.term_begin[s.moment_count()] == s.term_count);
+        CHECK(s.term_begin[s.double_moment_count()] == s.term_count);
         int d = 0, q = 0;
-        for (int mu = 0; mu < s.moment_count(); ++mu) {
+        for (int mu = 0; mu < s.double_moment_count(); ++mu) {
             const int p = d - q;
             for (std::uint32_t t = s.term_begin[mu]; t < s.term_begin[mu + 1]; ++t) {
                 const std::uint8_t* o = s.term_offsets + t * static_cast<std::size_t>(s.term_width);

@@ -26,13 +26,14 @@ scheme_tables tables_of() {
         if (c == '-') c = '_';
     return {stem,
             Tag::support,
+            Tag::exact_max_degree,
             Tag::max_degree,
             Tag::term_width,
             Tag::mask_numerators,
             Tag::mask_denominator,
             Tag::term_count,
             Tag::term_begin,
-            &Tag::term_offsets[0][0],
+            Tag::term_offsets,
             Tag::term_coefficients,
             decoded<exact>(),
             exact::term_numerator,
@@ -58,6 +59,8 @@ std::vector<scheme_tables> collect() {
             using Tensors = decltype(tensors);
             if (k++ != i) return;
             if (Tensors::name != Tag::name) throw std::logic_error("the tensors do not follow the registry");
+            if (Tensors::max_degree != Tag::exact_max_degree)
+                throw std::logic_error("the tensors and the exact table stop at different degrees");
             schemes.push_back(tables_of<Tag, Tensors>());
         });
         ++i;

@@ -20,7 +20,8 @@ struct numbers {
 struct scheme_tables {
     std::string stem;  // the tag's name, with _ for -
     int support;
-    int max_degree;
+    int max_degree;         // of the exact table and the tensors (Tag::exact_max_degree)
+    int double_max_degree;  // of the double table (Tag::max_degree), which may go further
     int term_width;
     // <stem>.hpp: the tag
     const std::int64_t* mask_numerators;
@@ -43,6 +44,7 @@ struct scheme_tables {
     const std::uint8_t* gauge_index;  // max_degree + 1 rows of max_degree + 2
 
     int moment_count() const { return (max_degree + 1) * (max_degree + 2) / 2; }
+    int double_moment_count() const { return (double_max_degree + 1) * (double_max_degree + 2) / 2; }
     mpq_class mask(int j) const { return j < 0 || j > support ? mpq_class(0) : mpq_class(mask_numerators[j], mask_denominator); }
     /// Exact coefficient of global-form term t, whose moment has degree d.
     mpq_class exact_coefficient(std::size_t t, int d) const {

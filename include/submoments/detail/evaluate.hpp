@@ -196,13 +196,22 @@ constexpr void check_scheme() {
                   "version of submoments; regenerate it with the generator of this version");
 }
 
-template <class Scheme, int D>
+/// The largest degree of a scheme's tables for coordinates T: the double table's for floating
+/// point, the exact table's (which may stop earlier) for exact arithmetic.
+template <class Scheme, class T>
+inline constexpr int max_degree_for = std::is_floating_point_v<T> ? Scheme::max_degree : Scheme::exact_max_degree;
+
+template <class Scheme, int D, class T>
 constexpr void check_degree() {
     check_scheme<Scheme>();
     static_assert(D >= 0, "submoments: the moment degree D must be at least 0");
     static_assert(D <= Scheme::max_degree,
                   "submoments: D exceeds the largest moment degree in this scheme's tables "
                   "(Scheme::max_degree)");
+    static_assert(!evaluator<T>::supported || std::is_floating_point_v<T> || D <= Scheme::exact_max_degree,
+                  "submoments: D exceeds the degree of this scheme's exact table "
+                  "(Scheme::exact_max_degree): evaluate it with float, double or long double points "
+                  "(six_point's exact table stops at degree 2: at degree 3 it would be 31 MB)");
 }
 
 /// Adds the local moments `one` to `total`, moved from one's reference point to total's (the
@@ -252,7 +261,7 @@ auto evaluate_local_with(const Source& source, const Points& points) {
 /// The local moments of a generated tag, after the compile-time checks.
 template <class Scheme, int D, class Points>
 auto evaluate_local(const Points& points) {
-    check_degree<Scheme, D>();
+    check_degree<Scheme, D, coordinate_t<Points>>();
     return evaluate_local_with<D>(tag_source<Scheme>{}, points);
 }
 

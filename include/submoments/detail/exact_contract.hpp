@@ -67,7 +67,7 @@ const exact_form_view& exact_view_of() {
     static const std::vector<mpz_class> numbers =
         decode_numbers(exact::limbs, exact::number_begin, exact::number_negative, exact::number_count);
     static const exact_form_view view{Scheme::support, Scheme::term_width, Scheme::term_begin,
-                                      &Scheme::term_offsets[0][0], numbers.data(), exact::term_numerator,
+                                      Scheme::term_offsets, numbers.data(), exact::term_numerator,
                                       exact::degree_denominator};
     return view;
 }

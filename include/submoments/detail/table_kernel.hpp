@@ -38,11 +38,17 @@ constexpr int degree_of(int mu) {
     return d;
 }
 
+/// Offset `slot` of term t.
+template <class Table>
+constexpr int offset(std::size_t t, int slot) {
+    return Table::term_offsets[t * Table::term_width + static_cast<std::size_t>(slot)];
+}
+
 /// Terms a and b (of the same moment) differ only in their last offset.
 template <class Table>
 constexpr bool same_prefix(std::size_t a, std::size_t b, int width) {
     for (int i = 0; i + 1 < width; ++i)
-        if (Table::term_offsets[a][i] != Table::term_offsets[b][i]) return false;
+        if (offset<Table>(a, i) != offset<Table>(b, i)) return false;
     return true;
 }
 
@@ -77,7 +83,7 @@ constexpr std::size_t run_length() {
     std::size_t length = 0;
     for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
         const int last = degree_of(mu) + 1;
-        length += Table::term_offsets[end - 1][last] - Table::term_offsets[begin][last] + 1u;
+        length += static_cast<std::size_t>(offset<Table>(end - 1, last) - offset<Table>(begin, last) + 1);
     });
     return length;
 }
@@ -119,8 +125,8 @@ struct program {
         // Counting sort by key: count, then place each group and its coefficients.
         for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
             const int d = degree_of(mu);
-            const int e = Table::term_offsets[begin][d + 1];
-            a.begin[key(mu, e, Table::term_offsets[end - 1][d + 1] - e + 1) + 1] += 1;
+            const int e = offset<Table>(begin, d + 1);
+            a.begin[key(mu, e, offset<Table>(end - 1, d + 1) - e + 1) + 1] += 1;
         });
         for (int k = 0; k < keys; ++k) {
             const std::size_t c = static_cast<std::size_t>(k % (m + 1));
@@ -131,15 +137,15 @@ struct program {
         for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
             const int d = degree_of(mu);
             const int xs = d - (mu - first_moment(d)) + 1;  // p + 1
-            const auto& o = Table::term_offsets[begin];
-            const int e = o[d + 1];
-            const int c = Table::term_offsets[end - 1][d + 1] - e + 1;
+            const int e = offset<Table>(begin, d + 1);
+            const int c = offset<Table>(end - 1, d + 1) - e + 1;
             const int k = key(mu, e, c);
             prefix<D>& pr = a.prefix_of[a.begin[k] + placed[k]];
-            for (int i = 0; i <= d; ++i) pr.factor[i] = static_cast<std::uint16_t>((i < xs ? 0 : y_start) + o[i]);
+            for (int i = 0; i <= d; ++i)
+                pr.factor[i] = static_cast<std::uint16_t>((i < xs ? 0 : y_start) + offset<Table>(begin, i));
             double* coefficient = a.coefficient + a.coefficient_begin[k] + placed[k] * static_cast<std::size_t>(c);
             for (std::size_t t = begin; t < end; ++t)
-                coefficient[Table::term_offsets[t][d + 1] - e] = Table::term_coefficients[t];
+                coefficient[offset<Table>(t, d + 1) - e] = Table::term_coefficients[t];
             ++placed[k];
         });
         return a;

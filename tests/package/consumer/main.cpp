@@ -45,7 +45,9 @@ int main() {
     int schemes = 0;
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        const auto m = submoments::moments<scheme, scheme::max_degree>(box);
+        // degree 2, what mass properties need: every kernel at every degree would make this
+        // one header-only unit take minutes (the library's tests cover them all)
+        const auto m = submoments::moments<scheme, 2>(box);
         check(static_cast<bool>(m) && (*m)(0, 0) > 0, "every scheme gives a positive area");
         ++schemes;
     });

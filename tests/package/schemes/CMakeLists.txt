@@ -11,7 +11,7 @@ target_compile_features(schemes PRIVATE cxx_std_17)
 target_compile_options(schemes PRIVATE -Wall -Wextra -Werror)
 submoments_add_scheme(TARGET schemes NAME four-point-tenth FAMILY four-point TENSION 1/10 DEGREE 2
                       NAMESPACE my::schemes)
-submoments_add_scheme(TARGET schemes NAME my_chaikin MASK "1/4,3/4,3/4,1/4")
+submoments_add_scheme(TARGET schemes NAME my_chaikin MASK "1/4,3/4,3/4,1/4" DEGREE 3 EXACT_DEGREE 2)
 
 enable_testing()
 add_test(NAME schemes COMMAND schemes)

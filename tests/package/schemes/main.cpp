@@ -33,9 +33,9 @@ bool equal_exactly(const A& a, const B& b) {
 }
 
 template <class A, class B>
-bool close(const A& approximate, const B& exact) {
+bool close(const A& approximate, const B& exact, int degree = 2) {
     if (!approximate || !exact) return false;
-    for (int d = 0; d <= 2; ++d)
+    for (int d = 0; d <= degree; ++d)
         for (int q = 0; q <= d; ++q) {
             const double want = (*exact)(d - q, q).get_d();
             if (!(std::fabs((*approximate)(d - q, q) - want) <= 1e-14 * std::fabs(want))) return false;
@@ -71,13 +71,16 @@ int main() {
     check(chaikin::name == "my_chaikin", "my_chaikin::name");
     check(chaikin::tension.empty(), "my_chaikin::tension");
     check(chaikin::support == 3, "my_chaikin::support");
-    check(chaikin::max_degree == 2, "my_chaikin::max_degree");
+    check(chaikin::max_degree == 3, "my_chaikin::max_degree");
+    check(chaikin::exact_max_degree == 2, "my_chaikin::exact_max_degree (EXACT_DEGREE 2)");
 
     const auto exact_chaikin = submoments::moments<chaikin, 2>(exact_curve);
     check(equal_exactly(exact_chaikin, submoments::moments<submoments::chaikin, 2>(exact_curve)),
           "my_chaikin: exact moments equal submoments::chaikin's");
     check(close(submoments::moments<chaikin, 2>(curve), exact_chaikin),
           "my_chaikin: double moments within 1e-14 of the exact ones");
+    check(close(submoments::moments<chaikin, 3>(curve), submoments::moments<submoments::chaikin, 3>(exact_curve), 3),
+          "my_chaikin: double moments of degree 3 (beyond its exact table) within 1e-14 of the exact ones");
     const auto mass = submoments::mass_properties<chaikin>(curve);
     check(mass && mass->mass > 0, "my_chaikin: mass_properties");
 
