@@ -1,5 +1,6 @@
 #include "edit_command.hpp"
 
+#include "arguments.hpp"
 #include "command_status.hpp"
 #include "edit_svg.hpp"
 #include "number.hpp"
@@ -298,50 +299,13 @@ edit_picture picture_of(const edit_options& o, const std::vector<point>& referen
 }  // namespace
 
 bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& error) {
-    bool only_files = false, file_given = false;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (only_files || arg.size() < 2 || arg[0] != '-') {
-            // An empty FILE would read as "none given", the paper's whale.
-            if (arg.empty()) {
-                error = "an empty FILE argument: give a point file, or - for standard input";
-                return false;
-            }
-            if (file_given) {
-                error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
-                return false;
-            }
-            o.file = arg;
-            file_given = true;
-            continue;
-        }
-        if (arg == "--") {
-            only_files = true;
-            continue;
-        }
-        std::string value;
-        bool has_value = false;
-        if (const auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-            value = arg.substr(eq + 1);
-            arg.resize(eq);
-            has_value = true;
-        }
-        const auto take_value = [&]() {
-            if (has_value) return true;
-            if (i + 1 >= argc) {
-                error = arg + " needs a value";
-                return false;
-            }
-            value = argv[++i];
-            return true;
-        };
-        const auto no_value = [&]() {
-            if (has_value) error = arg + " takes no value";
-            return !has_value;
-        };
+    argument_reader args(argc, argv);
+    std::string value;
+    while (args.next(error)) {
+        const std::string& arg = args.option();
         if (arg == "--drag") {
             drag d;
-            if (!take_value() || !parse_drag(value, d, error)) return false;
+            if (!args.value(value, error) || !parse_drag(value, d, error)) return false;
             for (const drag& earlier : o.drags)
                 if (earlier.index == d.index) {
                     error = "--drag: point " + std::to_string(d.index) + " is dragged twice (" + quoted(earlier.text) +
@@ -350,23 +314,23 @@ bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& err
                 }
             o.drags.push_back(d);
         } else if (arg == "--keep") {
-            if (!take_value() || !parse_keep(value, o, error)) return false;
+            if (!args.value(value, error) || !parse_keep(value, o, error)) return false;
         } else if (arg == "--scheme") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             if (!is_builtin_scheme(value)) {
                 error = "edit: unknown scheme " + quoted(value) + "; the schemes are " + builtin_scheme_names();
                 return false;
             }
             o.scheme = value;
         } else if (arg == "--svg") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             if (value.empty()) {
                 error = "--svg needs a file name";
                 return false;
             }
             o.svg = value;
         } else if (arg == "--json") {
-            if (!no_value()) return false;
+            if (!args.no_value(error)) return false;
             o.json = true;
         } else if (arg == "--help" || arg == "-h") {
             o.help = true;
@@ -375,6 +339,8 @@ bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& err
             return false;
         }
     }
+    if (!error.empty()) return false;
+    if (args.file_given()) o.file = args.file();
     if (o.help) return true;
     if (o.drags.empty()) {
         error = "edit needs at least one --drag K:X,Y (control point K, counted from 0, moved to X,Y)";
@@ -412,8 +378,8 @@ std::string edit_usage() {
            "\n"
            "Exit status: 0 on success; 2 for bad options or input, or when the kept moments\n"
            "cannot be restored (every point dragged, too few free points, a drag too far),\n"
-           "with a one-line message on standard error and nothing on standard output; 1 when\n"
-           "the output cannot be written.\n";
+           "or an --svg FILE that cannot be written, with a one-line message on standard error\n"
+           "and nothing on standard output; 1 when standard output cannot be written.\n";
 }
 
 int edit_command(int argc, char** argv) {

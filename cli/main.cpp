@@ -5,6 +5,7 @@
 
 #include "analysis.hpp"
 #include "command_status.hpp"
+#include "arguments.hpp"
 #include "edit_command.hpp"
 #include "number.hpp"
 #include "option_values.hpp"
@@ -97,8 +98,9 @@ std::string usage() {
                                           "principal moments") +
            "  --help, --version\n"
            "\n"
-           "Exit status: 0 on success; 2 for bad options or input, with a one-line message on\n"
-           "standard error and nothing on standard output; 1 when the output cannot be written.\n";
+           "Exit status: 0 on success; 2 for bad options or input (an --svg FILE that cannot be\n"
+           "written too), with a one-line message on standard error and nothing on standard\n"
+           "output; 1 when standard output cannot be written.\n";
 }
 
 bool known_scheme(const std::string& name) { return name == "all" || is_builtin_scheme(name); }
@@ -149,101 +151,77 @@ bool combination_fits(const options& o, std::string& error) {
 }
 
 bool parse_options(int argc, char** argv, options& o, std::string& error) {
-    bool only_files = false;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (!only_files && arg.size() > 1 && arg[0] == '-') {
-            if (arg == "--") { only_files = true; continue; }
-            std::string value;
-            bool has_value = false;
-            if (const auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-                value = arg.substr(eq + 1);
-                arg.resize(eq);
-                has_value = true;
-            }
-            auto take_value = [&]() {
-                if (has_value) return true;
-                if (i + 1 >= argc) {
-                    error = arg + " needs a value";
-                    return false;
-                }
-                value = argv[++i];
-                return true;
-            };
-            auto no_value = [&]() {
-                if (has_value) error = arg + " takes no value";
-                return !has_value;
-            };
-            if (arg == "--scheme") {
-                if (!take_value()) return false;
-                if (!known_scheme(value)) {
-                    error = "unknown scheme " + quoted(value) + "; the schemes are " + scheme_names();
-                    return false;
-                }
-                o.scheme = value;
-                o.scheme_given = true;
-            } else if (arg == "--tension") {
-                if (!take_value() || !parse_option_number("--tension", value, o.tension_value, error))
-                    return false;
-                o.tension = value;
-                o.tension_given = true;
-            } else if (arg == "--mask") {
-                if (!take_value() || !parse_option_numbers("--mask", value, o.mask_value, error)) return false;
-                o.mask = value;
-                o.mask_given = true;
-            } else if (arg == "--name") {
-                if (!take_value()) return false;
-                if (value.empty()) {
-                    error = "--name needs a name";
-                    return false;
-                }
-                o.name = value;
-                o.name_given = true;
-            } else if (arg == "--degree") {
-                if (!take_value()) return false;
-                if (!parse_degree(value, o.degree)) {
-                    error = "--degree expects a whole number, got " + quoted(value);
-                    return false;
-                }
-            } else if (arg == "--svg") {
-                if (!take_value()) return false;
-                if (value.empty()) {
-                    error = "--svg needs a file name";
-                    return false;
-                }
-                o.svg = value;
-            } else if (arg == "--extrude") {
-                std::vector<mpq_class> z;
-                if (!take_value() || !parse_option_numbers("--extrude", value, z, error)) return false;
-                if (z.size() != 2 || !(z[0] < z[1])) {
-                    error = "--extrude expects Z0,Z1 with Z0 < Z1, got " + quoted(value);
-                    return false;
-                }
-                o.extrude = true;
-                o.z0 = z[0];
-                o.z1 = z[1];
-            } else if (arg == "--exact") {
-                if (!no_value()) return false;
-                o.exact = true;
-            } else if (arg == "--json") {
-                if (!no_value()) return false;
-                o.json = true;
-            } else if (arg == "--help" || arg == "-h") {
-                o.help = true;
-            } else if (arg == "--version") {
-                o.version = true;
-            } else {
-                error = "unknown option " + quoted(arg) + " (see submoments --help)";
+    argument_reader args(argc, argv);
+    std::string value;
+    while (args.next(error)) {
+        const std::string& arg = args.option();
+        if (arg == "--scheme") {
+            if (!args.value(value, error)) return false;
+            if (!known_scheme(value)) {
+                error = "unknown scheme " + quoted(value) + "; the schemes are " + scheme_names();
                 return false;
             }
+            o.scheme = value;
+            o.scheme_given = true;
+        } else if (arg == "--tension") {
+            if (!args.value(value, error) || !parse_option_number("--tension", value, o.tension_value, error))
+                return false;
+            o.tension = value;
+            o.tension_given = true;
+        } else if (arg == "--mask") {
+            if (!args.value(value, error) || !parse_option_numbers("--mask", value, o.mask_value, error)) return false;
+            o.mask = value;
+            o.mask_given = true;
+        } else if (arg == "--name") {
+            if (!args.value(value, error)) return false;
+            if (value.empty()) {
+                error = "--name needs a name";
+                return false;
+            }
+            o.name = value;
+            o.name_given = true;
+        } else if (arg == "--degree") {
+            if (!args.value(value, error)) return false;
+            if (!parse_degree(value, o.degree)) {
+                error = "--degree expects a whole number, got " + quoted(value);
+                return false;
+            }
+        } else if (arg == "--svg") {
+            if (!args.value(value, error)) return false;
+            if (value.empty()) {
+                error = "--svg needs a file name";
+                return false;
+            }
+            o.svg = value;
+        } else if (arg == "--extrude") {
+            std::vector<mpq_class> z;
+            if (!args.value(value, error) || !parse_option_numbers("--extrude", value, z, error)) return false;
+            if (z.size() != 2 || !(z[0] < z[1])) {
+                error = "--extrude expects Z0,Z1 with Z0 < Z1, got " + quoted(value);
+                return false;
+            }
+            o.extrude = true;
+            o.z0 = z[0];
+            o.z1 = z[1];
+        } else if (arg == "--exact") {
+            if (!args.no_value(error)) return false;
+            o.exact = true;
+        } else if (arg == "--json") {
+            if (!args.no_value(error)) return false;
+            o.json = true;
+        } else if (arg == "--help" || arg == "-h") {
+            o.help = true;
+        } else if (arg == "--version") {
+            o.version = true;
         } else {
-            if (o.file_given) {
-                error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
-                return false;
-            }
-            o.file = arg;
-            o.file_given = true;
+            error = "unknown option " + quoted(arg) + " (see submoments --help)";
+            return false;
         }
+    }
+    if (!error.empty()) return false;
+    if (args.file_given()) {
+        o.file = args.file();
+        o.file_given = true;
     }
     return combination_fits(o, error);
 }

@@ -1,5 +1,6 @@
 #include "trace_options.hpp"
 
+#include "arguments.hpp"
 #include "option_values.hpp"
 #include "points.hpp"
 #include "usage_text.hpp"
@@ -51,69 +52,32 @@ std::string tension_range::text(std::string_view variable) const {
 }
 
 bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& error) {
-    bool only_files = false, file_given = false, range_given = false, valid_given = false,
-         exhibits_given = false, samples_given = false;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (only_files || arg.size() < 2 || arg[0] != '-') {
-            // An empty FILE would read as "none given", the paper's whale.
-            if (arg.empty()) {
-                error = "an empty FILE argument: give a point file, or - for standard input";
-                return false;
-            }
-            if (file_given) {
-                error = "more than one input file: " + quoted_path(o.file) + " and " + quoted_path(arg);
-                return false;
-            }
-            o.file = arg;
-            file_given = true;
-            continue;
-        }
-        if (arg == "--") {
-            only_files = true;
-            continue;
-        }
-        std::string value;
-        bool has_value = false;
-        if (const auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-            value = arg.substr(eq + 1);
-            arg.resize(eq);
-            has_value = true;
-        }
-        const auto take_value = [&]() {
-            if (has_value) return true;
-            if (i + 1 >= argc) {
-                error = arg + " needs a value";
-                return false;
-            }
-            value = argv[++i];
-            return true;
-        };
-        const auto no_value = [&]() {
-            if (has_value) error = arg + " takes no value";
-            return !has_value;
-        };
+    bool range_given = false, valid_given = false, exhibits_given = false, samples_given = false;
+    argument_reader args(argc, argv);
+    std::string value;
+    while (args.next(error)) {
+        const std::string& arg = args.option();
         if (arg == "--scheme") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             if (!submoments::find_family(value)) {
                 error = "trace: unknown family " + quoted(value) + "; the families are " + family_names();
                 return false;
             }
             o.family = value;
         } else if (arg == "--range") {
-            if (!take_value() || !parse_pair("--range", value, false, o.range, error)) return false;
+            if (!args.value(value, error) || !parse_pair("--range", value, false, o.range, error)) return false;
             range_given = true;
         } else if (arg == "--valid") {
-            if (!take_value() || !parse_pair("--valid", value, true, o.valid, error)) return false;
+            if (!args.value(value, error) || !parse_pair("--valid", value, true, o.valid, error)) return false;
             o.valid.low_included = o.valid.high_included = true;
             valid_given = true;
         } else if (arg == "--exhibits") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             o.exhibits.clear();
             if (value != "none" && !parse_option_numbers("--exhibits", value, o.exhibits, error)) return false;
             exhibits_given = true;
         } else if (arg == "--samples") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             if (!parse_count(value, o.samples)) {
                 error = "--samples expects a whole number from 0 to " + std::to_string(most_samples) + ", got " +
                         quoted(value);
@@ -121,20 +85,20 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
             }
             samples_given = true;
         } else if (arg == "--svg") {
-            if (!take_value()) return false;
+            if (!args.value(value, error)) return false;
             if (value.empty()) {
                 error = "--svg needs a file name";
                 return false;
             }
             o.svg = value;
         } else if (arg == "--exact") {
-            if (!no_value()) return false;
+            if (!args.no_value(error)) return false;
             o.exact = true;
         } else if (arg == "--json") {
-            if (!no_value()) return false;
+            if (!args.no_value(error)) return false;
             o.json = true;
         } else if (arg == "--symbolic") {
-            if (!no_value()) return false;
+            if (!args.no_value(error)) return false;
             o.symbolic = true;
         } else if (arg == "--help" || arg == "-h") {
             o.help = true;
@@ -143,6 +107,8 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
             return false;
         }
     }
+    if (!error.empty()) return false;
+    if (args.file_given()) o.file = args.file();
     if (o.help) return true;
     if (o.family.empty()) {
         error = "trace needs --scheme FAMILY; the families are " + family_names();
@@ -204,9 +170,10 @@ std::string trace_usage() {
            "The families' defaults (the paper's figures; six-point has none there):\n" +
            defaults +
            "\n"
-           "Exit status: 0 on success; 2 for bad options or input, or when no tension of the\n"
-           "range has a scheme, with a one-line message on standard error and nothing on\n"
-           "standard output; 1 when the output cannot be written.\n";
+           "Exit status: 0 on success; 2 for bad options or input (an --svg FILE that cannot be\n"
+           "written too), or when no tension of the range has a scheme, with a one-line message\n"
+           "on standard error and nothing on standard output; 1 when standard output cannot be\n"
+           "written.\n";
 }
 
 }  // namespace submoments_cli

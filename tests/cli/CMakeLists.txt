@@ -4,7 +4,7 @@ if(NOT TARGET submoments-cli)
   return()  # configured with SUBMOMENTS_BUILD_CLI=OFF
 endif()
 
-add_executable(test_cli_parsing test_number.cpp test_points.cpp test_option_values.cpp test_tension_samples.cpp
+add_executable(test_cli_parsing test_arguments.cpp test_number.cpp test_points.cpp test_option_values.cpp test_tension_samples.cpp
                test_trace_options.cpp test_edit_options.cpp)
 target_link_libraries(test_cli_parsing PRIVATE submoments_cli_core submoments_test_main)
 submoments_strict_warnings(test_cli_parsing)

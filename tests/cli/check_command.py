@@ -266,6 +266,7 @@ def check_bad_input():
         ([LONG_MISSING], "", f'cannot read "{LONG_MISSING}": No such file or directory'),
         ([WORK], "", "Is a directory"),
         (["a.txt", "b.txt"], "", 'more than one input file: "a.txt" and "b.txt"'),
+        ([""], "", "an empty FILE argument: give a point file, or - for standard input"),
         (["--svg", os.path.join(WORK, "no-such-dir", "x.svg")], WHALE, 'cannot write "'),
         # a byte-order mark is skipped only at the very start
         ([], "0 0\n\ufeff1 0\n1 1\n", "line 2: expected two numbers, got"),
