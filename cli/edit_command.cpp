@@ -240,14 +240,9 @@ bool read_reference(const std::string& file, std::vector<point>& reference, std:
                 std::string(curve_separator) + "\" lines)";
         return false;
     }
-    reference.resize(input.points.size());
-    for (std::size_t i = 0; i < reference.size(); ++i) {
-        reference[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
-        if (!(std::isfinite(reference[i][0]) && std::isfinite(reference[i][1]))) {
-            error = source + "line " + std::to_string(input.lines[i]) +
-                    ": a coordinate is too large for double precision, which the edit uses";
-            return false;
-        }
+    if (!points_in_double(input, reference, error)) {
+        error = source + error + ", which the edit uses";
+        return false;
     }
     return true;
 }

@@ -335,21 +335,21 @@ int main(int argc, char** argv) {
     const std::string source = o.file != "-" ? o.file + ", " : "";
 
     // The curves, one after the other as the file has them, exactly and in double.
+    std::vector<std::array<double, 2>> all_doubles;
+    std::string too_large;
+    if (!points_in_double(input, all_doubles, too_large) && !o.exact) {
+        complain(source + too_large + "; try --exact");
+        return exit_bad_input;
+    }
     curve_list<mpq_class> exact;
     curve_list<double> doubles;
     std::size_t i = 0;
     for (const std::size_t size : input.curve_sizes) {
-        exact.emplace_back();
-        doubles.emplace_back();
-        for (const std::size_t end = i + size; i < end; ++i) {
-            exact.back().push_back(input.points[i]);
-            doubles.back().push_back({to_double(input.points[i][0]), to_double(input.points[i][1])});
-            if (!o.exact && !(std::isfinite(doubles.back().back()[0]) && std::isfinite(doubles.back().back()[1]))) {
-                complain(source + "line " + std::to_string(input.lines[i]) +
-                         ": a coordinate is too large for double precision; try --exact");
-                return exit_bad_input;
-            }
-        }
+        exact.emplace_back(input.points.begin() + static_cast<std::ptrdiff_t>(i),
+                           input.points.begin() + static_cast<std::ptrdiff_t>(i + size));
+        doubles.emplace_back(all_doubles.begin() + static_cast<std::ptrdiff_t>(i),
+                             all_doubles.begin() + static_cast<std::ptrdiff_t>(i + size));
+        i += size;
     }
     const run_time_scheme* chosen = run_time(o) ? &custom : nullptr;
     return o.exact ? run(o, chosen, exact, doubles) : run(o, chosen, doubles, doubles);

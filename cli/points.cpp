@@ -3,6 +3,7 @@
 #include "number.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -179,6 +180,19 @@ bool read_text(const std::string& path, std::string& text, std::string& error) {
         return false;
     }
     return true;
+}
+
+bool points_in_double(const point_list& input, std::vector<std::array<double, 2>>& out, std::string& error) {
+    out.resize(input.points.size());
+    bool fit = true;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        out[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
+        if (fit && !(std::isfinite(out[i][0]) && std::isfinite(out[i][1]))) {
+            error = "line " + std::to_string(input.lines[i]) + ": a coordinate is too large for double precision";
+            fit = false;
+        }
+    }
+    return fit;
 }
 
 bool read_points(const std::string& path, point_list& out, std::string& error) {

@@ -40,6 +40,11 @@ bool read_text(const std::string& path, std::string& text, std::string& error);
 /// which starts with "PATH, " when the problem is in the points of a named file.
 bool read_points(const std::string& path, point_list& out, std::string& error);
 
+/// The points in double, every one of them; false when a coordinate is too large for double
+/// precision, with `error` = "line N: a coordinate is too large for double precision" for the
+/// first such point.
+bool points_in_double(const point_list& input, std::vector<std::array<double, 2>>& out, std::string& error);
+
 /// `text` quoted for a message: control characters shown as '?', texts longer than
 /// `limit` cut with "...". File names pass no limit: a cut name would not say which file.
 std::string quoted(std::string_view text, std::size_t limit = 60);

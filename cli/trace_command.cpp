@@ -106,14 +106,11 @@ int trace_command(int argc, char** argv) {
     }
 
     // The samples are evaluated in double, also in exact mode.
-    std::vector<std::array<double, 2>> doubles(input.points.size());
-    for (std::size_t i = 0; i < doubles.size(); ++i) {
-        doubles[i] = {to_double(input.points[i][0]), to_double(input.points[i][1])};
-        if (!(std::isfinite(doubles[i][0]) && std::isfinite(doubles[i][1]))) {
-            complain(source + "line " + std::to_string(input.lines[i]) +
-                     ": a coordinate is too large for double precision, which the trace's samples use");
-            return exit_bad_input;
-        }
+    std::vector<std::array<double, 2>> doubles;
+    std::string too_large;
+    if (!points_in_double(input, doubles, too_large)) {
+        complain(source + too_large + ", which the trace's samples use");
+        return exit_bad_input;
     }
 
     std::vector<traced_tension> tensions = tensions_of(o);
