@@ -16,6 +16,8 @@ using svg_basics::axis_overshoot;
 using svg_basics::box;
 using svg_basics::curve_color;
 using svg_basics::escaped;
+using svg_basics::legend_entry;
+using svg_basics::legend_rows;
 using svg_basics::fill_color;
 using svg_basics::moment_color;
 using svg_basics::num;
@@ -104,10 +106,7 @@ void draw_arrow(std::string& out, double x0, double y0, double x1, double y1) {
 
 // The legend in as many rows as the width needs; returns its height.
 double draw_legend(std::string& out, double top) {
-    struct entry {
-        std::string sample, text;  // the sample drawn from (0, 0) to (36, 0)
-    };
-    const entry entries[] = {
+    const std::vector<legend_entry> entries = {
         {"<line x1=\"0\" y1=\"0\" x2=\"36\" y2=\"0\" stroke=\"" + std::string(before_color) +
              "\" stroke-width=\"1.6\" stroke-dasharray=\"6 4\"/>",
          "before"},
@@ -131,21 +130,8 @@ double draw_legend(std::string& out, double top) {
              moment_color + "\" stroke-width=\"1.4\" stroke-dasharray=\"7 3 2 3\"/>",
          "principal axes before, after"},
     };
-    constexpr double line_height = 24, character = 7.2;  // about DejaVu Sans at 12.5
-    out += "<g class=\"legend\" font-size=\"12.5\">\n";
-    double x = margin, y = top + line_height / 2;
-    for (const entry& e : entries) {
-        const double entry_width = 44 + character * static_cast<double>(e.text.size()) + 20;
-        if (x > margin && x + entry_width > width - margin) {
-            x = margin;
-            y += line_height;
-        }
-        out += "<g transform=\"translate(" + num(x) + " " + num(y) + ")\">" + e.sample + "<text x=\"44\" y=\"4.5\">" +
-               escaped(e.text) + "</text></g>\n";
-        x += entry_width;
-    }
-    out += "</g>\n";
-    return y - top + line_height / 2 + 8;
+    constexpr double half_row = 12;
+    return legend_rows(out, entries, margin, width - margin, top + half_row, 20) - top + half_row + 8;
 }
 
 // The plot's height and its map from the plane: both curves, their polygons and their axes

@@ -101,6 +101,32 @@ inline std::string document_start(double width, double height) {
            "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 }
 
+/// One entry of a picture's legend: a sample drawn from (0, 0) to (36, 0), and its text.
+struct legend_entry {
+    std::string sample, text;
+};
+
+/// A legend: the entries in rows within [left, right] (a row's first entry is never moved on),
+/// `gap` after each, the first row's middle at y = first_row. Returns the last row's middle.
+inline double legend_rows(std::string& out, const std::vector<legend_entry>& entries, double left, double right,
+                          double first_row, double gap) {
+    constexpr double row_height = 24, character = 7.2;  // about DejaVu Sans at 12.5
+    out += "<g class=\"legend\" font-size=\"12.5\">\n";
+    double x = left, y = first_row;
+    for (const legend_entry& e : entries) {
+        const double entry_width = 44 + character * static_cast<double>(e.text.size()) + gap;
+        if (x > left && x + entry_width > right) {
+            x = left;
+            y += row_height;
+        }
+        out += "<g transform=\"translate(" + num(x) + " " + num(y) + ")\">" + e.sample + "<text x=\"44\" y=\"4.5\">" +
+               escaped(e.text) + "</text></g>\n";
+        x += entry_width;
+    }
+    out += "</g>\n";
+    return y;
+}
+
 /// Points close to the limit curve: the control polygon subdivided by `step` until it has a
 /// few hundred points (at least three steps, fewer for very large inputs).
 template <class Step>

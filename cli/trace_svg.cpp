@@ -14,6 +14,8 @@ namespace {
 using svg_basics::approx;
 using svg_basics::curve_color;
 using svg_basics::escaped;
+using svg_basics::legend_entry;
+using svg_basics::legend_rows;
 using svg_basics::fill_color;
 using svg_basics::moment_color;
 using svg_basics::num;
@@ -248,35 +250,19 @@ void draw_exhibit(std::string& out, const traced_tension& t, const box& c, const
 
 // The legend below the plot, its entries in as many lines as the width needs; its height.
 double draw_legend(std::string& out, const trace_options& o, double top, double width) {
-    struct entry {
-        std::string sample, text;  // the sample drawn at (0, 0), 36 wide
-    };
     const auto line_sample = [](double stroke) {
         return "<line x1=\"0\" y1=\"0\" x2=\"36\" y2=\"0\" stroke=\"" + std::string(path_color) +
                "\" stroke-width=\"" + num(stroke) + "\" stroke-linecap=\"round\"/>";
     };
-    const entry entries[] = {
+    const std::vector<legend_entry> entries = {
         {line_sample(1.3), "centroid for " + range_label(o.range)},
         {line_sample(4), "valid: " + range_label(o.valid)},
         {"<circle cx=\"18\" cy=\"0\" r=\"5\" fill=\"" + std::string(moment_color) +
              "\" stroke=\"white\" stroke-width=\"1.5\"/>",
          "exhibit"},
     };
-    constexpr double line_height = 24, left = 24, character = 7.2;  // about DejaVu Sans at 12.5
-    out += "<g class=\"legend\" font-size=\"12.5\">\n";
-    double x = left, y = top + line_height;
-    for (const entry& e : entries) {
-        const double entry_width = 44 + character * static_cast<double>(e.text.size()) + 24;
-        if (x > left && x + entry_width > width) {
-            x = left;
-            y += line_height;
-        }
-        out += "<g transform=\"translate(" + num(x) + " " + num(y) + ")\">" + e.sample + "<text x=\"44\" y=\"4.5\">" +
-               escaped(e.text) + "</text></g>\n";
-        x += entry_width;
-    }
-    out += "</g>\n";
-    return y - top + line_height;
+    constexpr double row = 24;
+    return legend_rows(out, entries, 24, width, top + row, 24) - top + row;
 }
 
 }  // namespace
