@@ -11,8 +11,9 @@
 /// The tool for editing a curve while its moments stay put (preserve.hpp) and for optimising
 /// shapes. For the generated tags in float and double the table kernel runs backwards
 /// (detail/table_gradient.hpp: the derivatives of each group, on the same vectors of facets as
-/// moments()); schemes solved at run time, long double and mpq_class go term by term, at about
-/// (d + 2) times the terms of the form per control point.
+/// moments()), or for the B-spline schemes their quadrature (detail/quadrature_gradient.hpp),
+/// chunk by chunk (detail/gradient_points.hpp); schemes solved at run time, long double and
+/// mpq_class go term by term, at about (d + 2) times the terms of the form per control point.
 
 #include <algorithm>
 #include <array>
@@ -25,6 +26,7 @@
 
 #include "detail/evaluate.hpp"
 #include "detail/form_gradient.hpp"
+#include "detail/gradient_points.hpp"
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
 #include "detail/shift.hpp"
@@ -85,10 +87,20 @@ namespace detail {
 template <class Scheme>
 struct tag_terms {
     static constexpr bool double_kernel = true;
-    /// Adds the derivatives in double; false for a coordinate that is not finite.
-    template <int D, class Local>
-    bool add_double_gradients(const Local& local, std::size_t n, double* grad) const {
-        return gradient_scheme<Scheme, D>(local, n, grad);
+    /// The gradients in double, shifted to the origin, into out[0 .. n); false for a value that
+    /// is not finite. Chunk by chunk (gradient_points), or in rows of all n points when the
+    /// facets wrap around the curve more than once.
+    template <int D, class T, class Local, class Point>
+    bool double_gradients(const Local& local, std::size_t n, const moment_shift<D, double>& shift, Point* out,
+                          std::vector<double>& scratch) const {
+        if constexpr (Scheme::bspline_order == Scheme::support && Scheme::support > 0)
+            return quadrature_gradient_points<Scheme::support, D, T>(local, n, shift, out, scratch);
+        if (n >= static_cast<std::size_t>(Scheme::support - 1))
+            return gradient_points<Scheme, D, T>(local, n, shift, out, scratch);
+        const std::size_t size = n * 2 * moment_count(D);
+        if (scratch.size() < size) scratch.resize(size);
+        return gradient_scheme<Scheme, D>(local, n, scratch.data()) &&
+               gradient_rows_to_points<D, T>(scratch.data(), n, n, shift, out);
     }
     std::size_t begin(int mu) const { return Scheme::term_begin[mu]; }
     const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets + t * Scheme::term_width; }
@@ -108,7 +120,8 @@ using gradient_compute = typename evaluator<T>::compute;
 
 /// The gradients of one curve (`access`, n >= 1 points) into out[0 .. n): about a reference point
 /// near the curve for floating point (then shifted back, exactly as the moments are), directly
-/// for exact arithmetic. Scratch: 2 moment_count(D) n values of the compute type.
+/// for exact arithmetic. Scratch: 2 moment_count(D) n values of the compute type, a chunk's
+/// rows for the vector kernels.
 template <class T, int D, class Terms, class Access>
 status curve_gradients(const Terms& terms, const Access& access, point_gradient<T, D>* out,
                        std::vector<gradient_compute<T>>& scratch) {
@@ -116,16 +129,13 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
     constexpr int count = moment_count(D);
     const std::size_t n = access.size();
     constexpr bool in_rows = has_double_kernel<Terms> && std::is_same_v<C, double>;
-    if (in_rows) {
-        if (scratch.size() < n * 2 * count) scratch.resize(n * 2 * count);  // the kernel clears it
-    } else {
-        scratch.assign(n * 2 * count, C(0));
-    }
+    if (!in_rows) scratch.assign(n * 2 * count, C(0));  // the vector kernel sizes its own
     C rx = 0;
     C ry = 0;
     if constexpr (std::is_floating_point_v<T>) {
-        for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite(access.x(i)) || !std::isfinite(access.y(i))) return status::non_finite_input;
+        if constexpr (!in_rows)  // the vector kernels check every chunk as they copy it, as moments() does
+            for (std::size_t i = 0; i < n; ++i)
+                if (!std::isfinite(access.x(i)) || !std::isfinite(access.y(i))) return status::non_finite_input;
         const std::array<C, 2> r = reference_point<C>(access);
         rx = r[0];
         ry = r[1];
@@ -133,7 +143,17 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
             const auto shifted = [&](std::size_t i) SUBMOMENTS_INLINE_LAMBDA {
                 return std::array<double, 2>{C(access.x(i)) - rx, C(access.y(i)) - ry};
             };
-            if (!terms.template add_double_gradients<D>(shifted, n, scratch.data())) return status::non_finite_input;
+            // The derivative of M_{p,q} = sum C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}, r fixed.
+            const moment_shift<D, C> shift(rx, ry);
+            if (!terms.template double_gradients<D, T>(shifted, n, shift, out, scratch))
+                return status::non_finite_input;
+            if constexpr (!std::is_same_v<T, double>) {  // float: overflow in the conversion
+                for (std::size_t k = 0; k < n; ++k)
+                    for (int mu = 0; mu < count; ++mu)
+                        if (!std::isfinite(out[k].dx[mu]) || !std::isfinite(out[k].dy[mu]))
+                            return status::non_finite_input;
+            }
+            return status::ok;
         } else {
             add_gradients<D, C>(
                 terms, [&](std::size_t t, int) { return C(terms.coefficient(t)); }, n,
@@ -146,27 +166,16 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
     if constexpr (std::is_floating_point_v<T>) {
         // The derivative of M_{p,q} = sum C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}, r fixed.
         const moment_shift<D, C> shift(rx, ry);
-        if constexpr (in_rows) {
-            if (!gradient_rows_to_points<D, T>(scratch.data(), n, shift, out)) return status::non_finite_input;
-            if constexpr (!std::is_same_v<T, double>) {  // float: overflow in the conversion
-                for (std::size_t k = 0; k < n; ++k)
-                    for (int mu = 0; mu < count; ++mu)
-                        if (!std::isfinite(out[k].dx[mu]) || !std::isfinite(out[k].dy[mu]))
-                            return status::non_finite_input;
-            }
-            return status::ok;
-        } else {
-            for (std::size_t k = 0; k < n; ++k) {
-                for (int axis = 0; axis < 2; ++axis) {
-                    C about_reference[count];
-                    C moved[count];
-                    for (int mu = 0; mu < count; ++mu) about_reference[mu] = scratch[(k * 2 + axis) * count + mu];
-                    shift.apply(about_reference, moved);
-                    T* into = axis == 0 ? out[k].dx : out[k].dy;
-                    for (int mu = 0; mu < count; ++mu)
-                        if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
-                            return status::non_finite_input;
-                }
+        for (std::size_t k = 0; k < n; ++k) {
+            for (int axis = 0; axis < 2; ++axis) {
+                C about_reference[count];
+                C moved[count];
+                for (int mu = 0; mu < count; ++mu) about_reference[mu] = scratch[(k * 2 + axis) * count + mu];
+                shift.apply(about_reference, moved);
+                T* into = axis == 0 ? out[k].dx : out[k].dy;
+                for (int mu = 0; mu < count; ++mu)
+                    if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
+                        return status::non_finite_input;
             }
         }
     } else {
@@ -244,8 +253,9 @@ auto moment_gradient(const Points& points) {
 
 /// The same into a caller's buffer `out` of one point_gradient per control point (over all
 /// curves), for float, double and long double points without allocating: `scratch` (reused
-/// from call to call) holds 2 moment_count(D) values per point of the largest curve once it has
-/// grown. Returns the status; `out` is meaningful only when it is ok.
+/// from call to call) holds 2 moment_count(D) values per point of the largest curve (long
+/// double), or of a chunk of a few hundred points (float and double), once it has grown.
+/// Returns the status; `out` is meaningful only when it is ok.
 template <class Scheme, int D, class Points, class T = detail::coordinate_t<Points>,
           class = detail::enable_if_range<Points>>
 status moment_gradient(const Points& points, point_gradient<T, D>* out,
