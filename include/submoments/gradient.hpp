@@ -93,14 +93,16 @@ struct tag_terms {
     template <int D, class T, class Local, class Point>
     bool double_gradients(const Local& local, std::size_t n, const moment_shift<D, double>& shift, Point* out,
                           std::vector<double>& scratch) const {
-        if constexpr (Scheme::bspline_order == Scheme::support && Scheme::support > 0)
+        if constexpr (Scheme::bspline_order != 0) {  // as moments() (contract.hpp)
             return quadrature_gradient_points<Scheme::support, D, T>(local, n, shift, out, scratch);
-        if (n >= static_cast<std::size_t>(Scheme::support - 1))
-            return gradient_points<Scheme, D, T>(local, n, shift, out, scratch);
-        const std::size_t size = n * 2 * moment_count(D);
-        if (scratch.size() < size) scratch.resize(size);
-        return gradient_scheme<Scheme, D>(local, n, scratch.data()) &&
-               gradient_rows_to_points<D, T>(scratch.data(), n, n, shift, out);
+        } else {
+            if (n >= static_cast<std::size_t>(Scheme::support - 1))
+                return gradient_points<Scheme, D, T>(local, n, shift, out, scratch);
+            const std::size_t size = n * 2 * moment_count(D);
+            if (scratch.size() < size) scratch.resize(size);
+            return gradient_scheme<Scheme, D>(local, n, scratch.data()) &&
+                   gradient_rows_to_points<D, T>(scratch.data(), n, n, shift, out);
+        }
     }
     std::size_t begin(int mu) const { return Scheme::term_begin[mu]; }
     const std::uint8_t* offsets(std::size_t t) const { return Scheme::term_offsets + t * Scheme::term_width; }

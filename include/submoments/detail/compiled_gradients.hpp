@@ -1,8 +1,11 @@
 #pragma once
-// The compiled mode's gradient kernels of the built-in schemes (table_gradient.hpp), declared as
-// compiled.hpp declares their moments' kernels: one per degree 0 .. max_degree.
+// The compiled mode's gradient kernels of the built-in schemes, declared as compiled.hpp declares
+// their moments' kernels, one per degree 0 .. max_degree: the table run backwards
+// (table_gradient.hpp), or for the B-spline schemes their quadrature (quadrature_gradient.hpp),
+// which has no AVX-512 kernel (AVX2 serves there).
 
 #include "compiled.hpp"
+#include "quadrature_gradient.hpp"
 #include "table_gradient.hpp"
 
 #define SUBMOMENTS_DETAIL_GRADIENT_KERNEL_FOR(isa, tag, d)                                   \
@@ -10,15 +13,28 @@
         const chunk_frame<::submoments::tag::support>&, int, const gradient_target&);
 #define SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, d) \
     SUBMOMENTS_DETAIL_FOR_ISAS(SUBMOMENTS_DETAIL_GRADIENT_KERNEL_FOR, tag, d)
-#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_0(tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, 0)
-#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_1(tag) \
-    SUBMOMENTS_DETAIL_GRADIENT_JOBS_0(tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, 1)
-#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_2(tag) \
-    SUBMOMENTS_DETAIL_GRADIENT_JOBS_1(tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, 2)
-#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_3(tag) \
-    SUBMOMENTS_DETAIL_GRADIENT_JOBS_2(tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, 3)
+#define SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_baseline(tag, d)                                                 \
+    SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void quadrature_gradient_baseline<::submoments::tag::support, d>( \
+        const chunk_frame<::submoments::tag::support>&, int, double*, double*);
+#define SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_avx2(tag, d)                                                 \
+    SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void quadrature_gradient_avx2<::submoments::tag::support, d>( \
+        const chunk_frame<::submoments::tag::support>&, int, double*, double*);
+#define SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_avx512(tag, d)
+#define SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_FOR(isa, tag, d) SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_##isa(tag, d)
+
+// kind: 0 the table's kernel, 1 quadrature (the registry's quadrature flag).
+#define SUBMOMENTS_DETAIL_GRADIENT_KERNEL_0(tag, d) SUBMOMENTS_DETAIL_GRADIENT_KERNEL(tag, d)
+#define SUBMOMENTS_DETAIL_GRADIENT_KERNEL_1(tag, d) \
+    SUBMOMENTS_DETAIL_FOR_ISAS(SUBMOMENTS_DETAIL_QUADRATURE_GRADIENT_FOR, tag, d)
+#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_0(kind, tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL_##kind(tag, 0)
+#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_1(kind, tag) \
+    SUBMOMENTS_DETAIL_GRADIENT_JOBS_0(kind, tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL_##kind(tag, 1)
+#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_2(kind, tag) \
+    SUBMOMENTS_DETAIL_GRADIENT_JOBS_1(kind, tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL_##kind(tag, 2)
+#define SUBMOMENTS_DETAIL_GRADIENT_JOBS_3(kind, tag) \
+    SUBMOMENTS_DETAIL_GRADIENT_JOBS_2(kind, tag) SUBMOMENTS_DETAIL_GRADIENT_KERNEL_##kind(tag, 3)
 #define SUBMOMENTS_DETAIL_SCHEME_GRADIENT_JOBS(tag, quadrature, max_degree) \
-    SUBMOMENTS_DETAIL_GRADIENT_JOBS_##max_degree(tag)
+    SUBMOMENTS_DETAIL_GRADIENT_JOBS_##max_degree(quadrature, tag)
 
 namespace submoments::detail {
 
