@@ -20,6 +20,7 @@ void register_degree() {
                     auto r = submoments::moments<Scheme, D>(points);
                     benchmark::DoNotOptimize(r);
                 }
+                state.counters["m"] = Scheme::support;  // for the ratios script's list of schemes
             });
     }
 }
