@@ -17,8 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace submoments_cli {
 namespace {
 
@@ -73,21 +71,12 @@ int trace_command(int argc, char** argv) {
     }
     if (o.help) return print_output(trace_usage());
 
-    std::string text = paper_whale;
-    if (!o.file.empty()) {
-        if (o.file == "-" && isatty(STDIN_FILENO))
-            std::fputs("submoments: reading points from the terminal; end with Ctrl-D (see --help)\n", stderr);
-        if (!read_text(o.file, text, error)) {
-            complain(error);
-            return exit_bad_input;
-        }
-    }
-    const std::string source = !o.file.empty() && o.file != "-" ? o.file + ", " : "";
     point_list input;
-    if (!parse_points(text, input, error)) {
-        complain(source + error);
+    if (o.file.empty() ? !parse_points(paper_whale, input, error) : !read_points(o.file, input, error)) {
+        complain(error);
         return exit_bad_input;
     }
+    const std::string source = !o.file.empty() && o.file != "-" ? o.file + ", " : "";
     // The library would take several curves, but the trace follows and draws one.
     if (input.curve_sizes.size() > 1) {
         complain(source + "trace follows one curve, and the input has " + std::to_string(input.curve_sizes.size()) +
