@@ -47,17 +47,20 @@ constexpr int offset(std::size_t t, int slot) {
 /// Terms a and b (of the same moment) differ only in their last offset.
 template <class Table>
 constexpr bool same_prefix(std::size_t a, std::size_t b, int width) {
+    const std::uint8_t* const x = Table::term_offsets + a * Table::term_width;
+    const std::uint8_t* const y = Table::term_offsets + b * Table::term_width;
     for (int i = 0; i + 1 < width; ++i)
-        if (offset<Table>(a, i) != offset<Table>(b, i)) return false;
+        if (x[i] != y[i]) return false;
     return true;
 }
 
 /// The first moment of degree d in the order of moment_index.
 constexpr int first_moment(int d) { return d == 0 ? 0 : moment_count(d - 1); }
 
-/// Calls f(mu, first term, end) for each group of the moments of degree D, in table order.
+/// Calls f(mu, first term, end) for each group of the moments of degree D, in table order, from
+/// the terms themselves.
 template <class Table, int D, class F>
-constexpr void for_each_group(F&& f) {
+constexpr void scan_groups(F&& f) {
     for (int mu = first_moment(D); mu < moment_count(D); ++mu) {
         const int width = degree_of(mu) + 2;
         std::size_t begin = Table::term_begin[mu];
@@ -73,8 +76,40 @@ constexpr void for_each_group(F&& f) {
 template <class Table, int D>
 constexpr std::size_t group_count() {
     std::size_t groups = 0;
-    for_each_group<Table, D>([&](int, std::size_t, std::size_t) { ++groups; });
+    scan_groups<Table, D>([&](int, std::size_t, std::size_t) { ++groups; });
     return groups;
+}
+
+/// The groups of the moments of degree D, scanned once: each its own constant, because compilers
+/// bound the work of one constant expression (Clang: a million steps by default), and the
+/// six-point table's degree 3 has 14 660 terms.
+template <class Table, int D>
+struct group_list {
+    static constexpr std::size_t count = group_count<Table, D>();
+    int moment[count] = {};
+    std::size_t end[count] = {};  // one past the group's last term; it begins where the one before ends
+    constexpr group_list() {
+        std::size_t g = 0;
+        scan_groups<Table, D>([&](int mu, std::size_t, std::size_t e) {
+            moment[g] = mu;
+            end[g] = e;
+            ++g;
+        });
+    }
+};
+
+template <class Table, int D>
+inline constexpr group_list<Table, D> groups_of{};
+
+/// Calls f(mu, first term, end) for each group of the moments of degree D, in table order.
+template <class Table, int D, class F>
+constexpr void for_each_group(F&& f) {
+    const group_list<Table, D>& groups = groups_of<Table, D>;
+    std::size_t begin = Table::term_begin[first_moment(D)];
+    for (std::size_t g = 0; g < groups.count; ++g) {
+        f(groups.moment[g], begin, groups.end[g]);
+        begin = groups.end[g];
+    }
 }
 
 /// Coefficients once the gaps in the groups' leaf runs are filled with zeros.
@@ -105,7 +140,7 @@ template <class Table, int D>
 struct program {
     static constexpr int m = Table::support;
     static constexpr int y_start = chunk_frame<m>::y_start;
-    static constexpr std::size_t groups = group_count<Table, D>();
+    static constexpr std::size_t groups = group_list<Table, D>::count;
     static constexpr std::size_t coefficients = run_length<Table, D>();
     static constexpr int keys = moment_count(D) * m * (m + 1);
 
