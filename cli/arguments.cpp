@@ -51,6 +51,17 @@ bool argument_reader::value(std::string& value, std::string& error) {
     return true;
 }
 
+bool argument_reader::file_name(std::string& name, std::string& error) {
+    std::string given;
+    if (!value(given, error)) return false;
+    if (given.empty()) {
+        error = option_ + " needs a file name";
+        return false;
+    }
+    name = given;
+    return true;
+}
+
 bool argument_reader::no_value(std::string& error) const {
     if (has_attached_value_) error = option_ + " takes no value";
     return !has_attached_value_;

@@ -19,6 +19,9 @@ public:
     const std::string& option() const { return option_; }
     /// The current option's value, after '=' or the next word; false with "NAME needs a value".
     bool value(std::string& value, std::string& error);
+    /// The current option's value as a file name: value(), and false with "NAME needs a file
+    /// name" when it is empty.
+    bool file_name(std::string& name, std::string& error);
     /// False with "NAME takes no value" when the option was given one after '='.
     bool no_value(std::string& error) const;
 

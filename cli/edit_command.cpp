@@ -318,12 +318,7 @@ bool parse_edit_options(int argc, char** argv, edit_options& o, std::string& err
             }
             o.scheme = value;
         } else if (arg == "--svg") {
-            if (!args.value(value, error)) return false;
-            if (value.empty()) {
-                error = "--svg needs a file name";
-                return false;
-            }
-            o.svg = value;
+            if (!args.file_name(o.svg, error)) return false;
         } else if (arg == "--json") {
             if (!args.no_value(error)) return false;
             o.json = true;

@@ -187,12 +187,7 @@ bool parse_options(int argc, char** argv, options& o, std::string& error) {
                 return false;
             }
         } else if (arg == "--svg") {
-            if (!args.value(value, error)) return false;
-            if (value.empty()) {
-                error = "--svg needs a file name";
-                return false;
-            }
-            o.svg = value;
+            if (!args.file_name(o.svg, error)) return false;
         } else if (arg == "--extrude") {
             std::vector<mpq_class> z;
             if (!args.value(value, error) || !parse_option_numbers("--extrude", value, z, error)) return false;

@@ -85,12 +85,7 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
             }
             samples_given = true;
         } else if (arg == "--svg") {
-            if (!args.value(value, error)) return false;
-            if (value.empty()) {
-                error = "--svg needs a file name";
-                return false;
-            }
-            o.svg = value;
+            if (!args.file_name(o.svg, error)) return false;
         } else if (arg == "--exact") {
             if (!args.no_value(error)) return false;
             o.exact = true;

@@ -58,3 +58,19 @@ TEST_CASE("argument_reader: one-line messages") {
     CHECK(read({"a.txt", "b.txt"}) == words{"error:more than one input file: \"a.txt\" and \"b.txt\""});
     CHECK(read({""}) == words{"error:an empty FILE argument: give a point file, or - for standard input"});
 }
+
+TEST_CASE("argument_reader: a file name as an option's value") {
+    std::vector<std::string> words = {"submoments", "--svg=", "--svg", "out.svg"};
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argument_reader args(static_cast<int>(argv.size()), argv.data());
+    std::string error, name = "unchanged";
+    REQUIRE(args.next(error));
+    CHECK_FALSE(args.file_name(name, error));
+    CHECK(error == "--svg needs a file name");
+    CHECK(name == "unchanged");
+    error.clear();
+    REQUIRE(args.next(error));
+    CHECK(args.file_name(name, error));
+    CHECK(name == "out.svg");
+}
