@@ -14,13 +14,13 @@
 /// moments by moving points instead.
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <type_traits>
 #include <vector>
 
 #include "central_moments.hpp"
 #include "centroid.hpp"
+#include "detail/math.hpp"
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
 #include "moments.hpp"
@@ -115,13 +115,13 @@ auto translated_to_centroid(const Points& points, const std::array<detail::coord
 
 namespace detail {
 
-/// sqrt(v) for v > 0: std::sqrt in floating point; for a rational, exactly when v is the square
+/// sqrt(v) for v > 0: the square root in floating point; for a rational, exactly when v is the square
 /// of a rational, else false.
 template <class T>
 bool square_root_of(const T& v, T& root) {
     if constexpr (std::is_floating_point_v<T>) {
-        root = std::sqrt(v);
-        return std::isfinite(root);
+        root = detail::math::sqrt(v);
+        return detail::math::isfinite(root);
     } else {
         return evaluator<T>::exact_square_root(v, root);  // rational.hpp
     }
@@ -176,8 +176,8 @@ auto shaped_to_second_moments(const Points& points, const std::array<detail::coo
     const auto positive = [&](const sym& x) { return x[0] > 0 && x[2] > 0 && det(x) > 0; };
     // sqrt of an SPD 2 x 2 matrix: (P + sqrt(det P) I) / sqrt(trace P + 2 sqrt(det P)).
     const auto root = [&](const sym& x) {
-        const C d = std::sqrt(det(x));
-        const C t = std::sqrt(x[0] + x[2] + 2 * d);
+        const C d = detail::math::sqrt(det(x));
+        const C t = detail::math::sqrt(x[0] + x[2] + 2 * d);
         return sym{(x[0] + d) / t, x[1] / t, (x[2] + d) / t};
     };
     const auto inverse = [&](const sym& x) {
@@ -192,7 +192,7 @@ auto shaped_to_second_moments(const Points& points, const std::array<detail::coo
     const sym mu = {C((*m)(2, 0)), C((*m)(1, 1)), C((*m)(0, 2))};
     sym goal = {C(target[0]), C(target[1]), C(target[2])};
     if (!positive(mu) || !positive(goal)) return R(status::unreachable);
-    const C s = std::sqrt(std::sqrt(det(goal) / det(mu)));
+    const C s = detail::math::sqrt(detail::math::sqrt(det(goal) / det(mu)));
     for (C& v : goal) v /= s;
     // M = mu^(-1/2) (mu^(1/2) goal mu^(1/2))^(1/2) mu^(-1/2).
     const sym h = root(mu);

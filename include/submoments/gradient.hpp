@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -27,6 +26,7 @@
 #include "detail/evaluate.hpp"
 #include "detail/form_gradient.hpp"
 #include "detail/gradient_points.hpp"
+#include "detail/math.hpp"
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
 #include "detail/shift.hpp"
@@ -137,7 +137,7 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
     if constexpr (std::is_floating_point_v<T>) {
         if constexpr (!in_rows)  // the vector kernels check every chunk as they copy it, as moments() does
             for (std::size_t i = 0; i < n; ++i)
-                if (!std::isfinite(access.x(i)) || !std::isfinite(access.y(i))) return status::non_finite_input;
+                if (!detail::math::isfinite(access.x(i)) || !detail::math::isfinite(access.y(i))) return status::non_finite_input;
         const std::array<C, 2> r = reference_point<C>(access);
         rx = r[0];
         ry = r[1];
@@ -152,7 +152,7 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
             if constexpr (!std::is_same_v<T, double>) {  // float: overflow in the conversion
                 for (std::size_t k = 0; k < n; ++k)
                     for (int mu = 0; mu < count; ++mu)
-                        if (!std::isfinite(out[k].dx[mu]) || !std::isfinite(out[k].dy[mu]))
+                        if (!detail::math::isfinite(out[k].dx[mu]) || !detail::math::isfinite(out[k].dy[mu]))
                             return status::non_finite_input;
             }
             return status::ok;
@@ -176,7 +176,7 @@ status curve_gradients(const Terms& terms, const Access& access, point_gradient<
                 shift.apply(about_reference, moved);
                 T* into = axis == 0 ? out[k].dx : out[k].dy;
                 for (int mu = 0; mu < count; ++mu)
-                    if (!std::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
+                    if (!detail::math::isfinite(moved[mu]) || !evaluator<T>::narrow(moved[mu], into[mu]))
                         return status::non_finite_input;
             }
         }

@@ -6,7 +6,6 @@
 /// moments and the principal axes.
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 
 #include "detail/local_centroid.hpp"

@@ -16,13 +16,13 @@
 /// edited curve. The result is that nearest curve to first order in the size of the correction.
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <type_traits>
 #include <vector>
 
 #include "area.hpp"
 #include "central_moments.hpp"
+#include "detail/math.hpp"
 #include "detail/points.hpp"
 #include "gradient.hpp"
 #include "moments.hpp"
@@ -106,12 +106,12 @@ inline moment_constraints constraints_of(const double (&m)[6], const double (&ta
 inline bool solve_small(int k, double (&a)[6][6], double (&b)[6]) {
     double largest = 0;
     for (int i = 0; i < k; ++i)
-        for (int j = 0; j < k; ++j) largest = std::fmax(largest, std::fabs(a[i][j]));
+        for (int j = 0; j < k; ++j) largest = detail::math::fmax(largest, detail::math::fabs(a[i][j]));
     for (int col = 0; col < k; ++col) {
         int pivot = col;
         for (int r = col + 1; r < k; ++r)
-            if (std::fabs(a[r][col]) > std::fabs(a[pivot][col])) pivot = r;
-        if (!(std::fabs(a[pivot][col]) > 1e-14 * largest)) return false;
+            if (detail::math::fabs(a[r][col]) > detail::math::fabs(a[pivot][col])) pivot = r;
+        if (!(detail::math::fabs(a[pivot][col]) > 1e-14 * largest)) return false;
         for (int j = 0; j < k; ++j) std::swap(a[col][j], a[pivot][j]);
         std::swap(b[col], b[pivot]);
         for (int r = col + 1; r < k; ++r) {
@@ -170,9 +170,9 @@ auto preserve_moments(const Points& reference, const Edited& edited, keep what, 
         if (!area_of_reference) return R(area_of_reference.status());
         target[0] = static_cast<double>(*area_of_reference);
     }
-    const double area_scale = std::fabs(target[0]);
+    const double area_scale = detail::math::fabs(target[0]);
     if (!(area_scale > 0)) return R(status::zero_area);  // nothing to scale the constraints by
-    const double scale[3] = {area_scale, area_scale * std::sqrt(area_scale), area_scale * area_scale};
+    const double scale[3] = {area_scale, area_scale * detail::math::sqrt(area_scale), area_scale * area_scale};
 
     const detail::point_access<Edited> in(edited);
     const std::size_t n = in.size();
@@ -188,14 +188,14 @@ auto preserve_moments(const Points& reference, const Edited& edited, keep what, 
     std::vector<std::array<double, 2>> p(n);
     for (std::size_t k = 0; k < n; ++k) {
         p[k] = {static_cast<double>(in.x(k)) - o[0], static_cast<double>(in.y(k)) - o[1]};
-        if (!std::isfinite(p[k][0]) || !std::isfinite(p[k][1])) return R(status::non_finite_input);
+        if (!detail::math::isfinite(p[k][0]) || !detail::math::isfinite(p[k][1])) return R(status::non_finite_input);
     }
     // 1 / weight per point; 0 for a pinned one.
     std::vector<double> mobility(n, 1.0);
     if (!options.weights.empty()) {
         if (options.weights.size() != n) return R(status::unreachable);
         for (std::size_t k = 0; k < n; ++k) {
-            if (!(options.weights[k] > 0) || !std::isfinite(options.weights[k])) return R(status::unreachable);
+            if (!(options.weights[k] > 0) || !detail::math::isfinite(options.weights[k])) return R(status::unreachable);
             mobility[k] = 1 / options.weights[k];
         }
     }
@@ -218,7 +218,7 @@ auto preserve_moments(const Points& reference, const Edited& edited, keep what, 
     };
     const auto size_of = [](const detail::moment_constraints& c) {
         double worst = 0;
-        for (int i = 0; i < c.count; ++i) worst = std::fmax(worst, std::fabs(c.value[i]));
+        for (int i = 0; i < c.count; ++i) worst = detail::math::fmax(worst, detail::math::fabs(c.value[i]));
         return worst;
     };
 

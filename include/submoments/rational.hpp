@@ -16,11 +16,11 @@
 #include <gmpxx.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 
 #include "detail/evaluate.hpp"
 #include "detail/exact_contract.hpp"
+#include "detail/math.hpp"
 #include "submoments.hpp"
 #include "tables/builtin_exact.hpp"
 
@@ -103,13 +103,13 @@ struct evaluator<mpq_class, void> {
         }
         const long e = binary_exponent(v);
         const long k = (e >= 0 ? e : e - 1) / 2;  // floor(e / 2)
-        return times_power_of_two(mpq_class(std::sqrt(times_power_of_two(v, -2 * k).get_d())), k);
+        return times_power_of_two(mpq_class(math::sqrt(times_power_of_two(v, -2 * k).get_d())), k);
     }
 
     // Through double: the angles come from principal_axes, which is double already.
     static void direction(const mpq_class& angle, mpq_class& c, mpq_class& s) {
-        c = std::cos(angle.get_d());
-        s = std::sin(angle.get_d());
+        c = math::cos(angle.get_d());
+        s = math::sin(angle.get_d());
     }
 
 private:

@@ -4,7 +4,6 @@
 // (float/double here; rational.hpp adds mpq_class).
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <type_traits>
@@ -12,6 +11,7 @@
 #include "../status.hpp"
 #include "../version.hpp"
 #include "contract.hpp"
+#include "math.hpp"
 #include "moment_index.hpp"
 #include "points.hpp"
 #include "shift.hpp"
@@ -79,7 +79,7 @@ std::array<compute, 2> reference_point(const Access& points) {
     }
     const compute rx = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(samples);
     const compute ry = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(samples);
-    if (!std::isfinite(rx) || !std::isfinite(ry)) return {x0, y0};
+    if (!math::isfinite(rx) || !math::isfinite(ry)) return {x0, y0};
     return {rx, ry};
 }
 
@@ -122,7 +122,7 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         }
         for (int mu = 0; mu < moment_count(D); ++mu) {
             r.m[mu] = raw[mu];
-            if (!std::isfinite(raw[mu])) r.state = status::non_finite_input;  // overflow
+            if (!math::isfinite(raw[mu])) r.state = status::non_finite_input;  // overflow
         }
         r.area_tolerance = area_tolerance(source.area_terms(), magnitude);
         return r;
@@ -143,38 +143,38 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
         return bound * magnitude;
     }
 
-    static bool finite(const compute& v) { return std::isfinite(v); }
+    static bool finite(const compute& v) { return math::isfinite(v); }
 
     /// Eigenvalues (larger first) of [[a, b], [b, c]] and the angle in (-pi/2, pi/2] of the
     /// eigenvector of the larger one.
     static void principal_axes(compute a, compute b, compute c, compute& larger, compute& smaller,
                                compute& angle) {
         const compute mean = (a + c) / 2;
-        const compute radius = std::hypot((a - c) / 2, b);
+        const compute radius = math::hypot((a - c) / 2, b);
         larger = mean + radius;
         smaller = mean - radius;
         if (b == 0) {
-            angle = a >= c ? compute(0) : std::acos(compute(0));  // 0 or pi/2
+            angle = a >= c ? compute(0) : math::acos(compute(0));  // 0 or pi/2
         } else {
-            angle = std::atan2(b, (a - c) / 2) / 2;
+            angle = math::atan2(b, (a - c) / 2) / 2;
             // atan2 gives -pi for b just below 0 with a < c: the same axis as pi/2, the range's end.
-            if (angle <= -std::acos(compute(0))) angle = std::acos(compute(0));
+            if (angle <= -math::acos(compute(0))) angle = math::acos(compute(0));
         }
     }
 
     /// The square root of v >= 0 (the third-order normalised moments need sqrt(m00)).
-    static compute square_root(const compute& v) { return std::sqrt(v); }
+    static compute square_root(const compute& v) { return math::sqrt(v); }
 
     /// The unit vector (cos, sin) of an angle (the principal axes of extruded_mass_properties).
     static void direction(const compute& angle, compute& c, compute& s) {
-        c = std::cos(angle);
-        s = std::sin(angle);
+        c = math::cos(angle);
+        s = math::sin(angle);
     }
 
     /// Converts a finite result to T; false when it does not fit.
     static bool narrow(const compute& v, T& out) {
         if constexpr (!std::is_same_v<T, compute>) {
-            if (!(std::fabs(v) <= static_cast<compute>(std::numeric_limits<T>::max()))) return false;
+            if (!(math::fabs(v) <= static_cast<compute>(std::numeric_limits<T>::max()))) return false;
         }
         out = static_cast<T>(v);
         return true;

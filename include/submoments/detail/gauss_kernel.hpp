@@ -7,10 +7,10 @@
 // a polynomial of degree (d+1)(m-1) + m-2 in t, which G = that/2 + 1 nodes integrate exactly
 // (in exact arithmetic). Far fewer operations per facet than the tables for these schemes.
 
-#include <cmath>
 #include <cstddef>
 
 #include "chunk_frame.hpp"
+#include "math.hpp"
 #include "moment_index.hpp"
 #include "simd.hpp"
 
@@ -56,7 +56,7 @@ private:
         const long double pi = 3.141592653589793238462643383279502884L;
         for (int g = 0; g < G; ++g) {
             // Newton on the Legendre polynomial P_G from the usual cosine guess.
-            long double z = std::cos(pi * (g + 0.75L) / (G + 0.5L));
+            long double z = math::cos(pi * (g + 0.75L) / (G + 0.5L));
             long double derivative = 1;
             for (int it = 0; it < 100; ++it) {
                 long double p0 = 1;
@@ -69,7 +69,7 @@ private:
                 derivative = G * (z * p1 - p0) / (z * z - 1);
                 const long double step = p1 / derivative;
                 z -= step;
-                if (std::fabs(step) < 1e-19L) break;
+                if (math::fabs(step) < 1e-19L) break;
             }
             const long double t = (1 - z) / 2;
             long double v[m];

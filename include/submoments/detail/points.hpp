@@ -7,9 +7,8 @@
 // pointers (xy, n).
 // eigen.hpp adds 2xN Eigen matrices by specialising point_access.
 
-#include <array>
+#include <array>  // also declares std::data and std::size, without <iterator>'s streams
 #include <cstddef>
-#include <iterator>
 #include <type_traits>
 #include <utility>
 

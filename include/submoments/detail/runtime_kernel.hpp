@@ -7,7 +7,6 @@
 // agree with a generated tag of the same mask to a few ulps of the terms' magnitudes, not
 // bit for bit; the error bounds are the same.
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "chunk_frame.hpp"
 #include "contract.hpp"
 #include "gauss_kernel.hpp"
+#include "math.hpp"
 #include "moment_index.hpp"
 #include "simd.hpp"
 
@@ -48,7 +48,7 @@ SUBMOMENTS_KERNEL_INLINE void sum_run_of(const double* coefficient, const double
     if constexpr (with_magnitude) {
         V leaf_magnitude[c];
         (absolute(leaf_magnitude[j], leaf[j]), ...);
-        ((magnitude_sum += std::fabs(coefficient[j]) * leaf_magnitude[j]), ...);
+        ((magnitude_sum += math::fabs(coefficient[j]) * leaf_magnitude[j]), ...);
     }
 }
 

@@ -9,9 +9,10 @@
 // Define SUBMOMENTS_NO_DISPATCH to always take the baseline: then results are bit-identical
 // across x86-64 CPUs (the wider kernels sum in other lanes and fuse multiply-adds).
 
-#include <cmath>
 #include <cstring>
 #include <limits>
+
+#include "math.hpp"
 
 namespace submoments::detail {
 
@@ -76,7 +77,7 @@ SUBMOMENTS_KERNEL_INLINE void store(const V& v, double* out) {
 template <class V>
 SUBMOMENTS_KERNEL_INLINE void absolute(V& out, const V& v) {
     if constexpr (lanes_of<V> == 1) {
-        out = std::fabs(v);
+        out = math::fabs(v);
     } else {
         using bits = decltype(v < v);  // the extension's signed 64-bit integer vector
         bits b;

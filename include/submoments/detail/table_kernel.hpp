@@ -17,12 +17,12 @@
 // per chunk. Templates over index packs, not loops, make the indices constant: the compilers
 // unroll loops only after they have decided which arrays live in registers.
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 
 #include "chunk_frame.hpp"
+#include "math.hpp"
 #include "moment_index.hpp"
 #include "simd.hpp"
 
@@ -212,7 +212,7 @@ template <int e0, bool with_magnitude, class V, int... j>
 SUBMOMENTS_KERNEL_INLINE void sum_leaves(const double* c, const V* y, const V* y_magnitude, V& sum,
                                               V& magnitude_sum, std::integer_sequence<int, j...>) {
     ((sum += c[j] * y[e0 + j]), ...);
-    if constexpr (with_magnitude) ((magnitude_sum += std::fabs(c[j]) * y_magnitude[e0 + j]), ...);
+    if constexpr (with_magnitude) ((magnitude_sum += math::fabs(c[j]) * y_magnitude[e0 + j]), ...);
 }
 
 /// Adds the groups of the run key(mu, e0, leaves) to the accumulators, alternating between two
