@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "central_moments.hpp"
@@ -100,8 +101,24 @@ std::vector<std::array<T, 2>> transformed(const Points& points, const affine_map
     return out;
 }
 
+namespace detail {
+
+/// The image's points as a result: non_finite_input when a floating-point one overflowed (a
+/// result that does not fit the coordinate type, as status.hpp says).
+template <class T>
+result<std::vector<std::array<T, 2>>> finite_image(std::vector<std::array<T, 2>>&& image) {
+    using R = result<std::vector<std::array<T, 2>>>;
+    if constexpr (std::is_floating_point_v<T>) {
+        for (const auto& v : image)
+            if (!math::isfinite(v[0]) || !math::isfinite(v[1])) return R(status::non_finite_input);
+    }
+    return R(std::move(image));
+}
+
+}  // namespace detail
+
 /// The curve moved so that its region's centroid is `target` (exactly, with mpq_class). Status
-/// as centroid(): no_points, non_finite_input, zero_area.
+/// as centroid(): no_points, non_finite_input (also when a moved point overflows), zero_area.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto translated_to_centroid(const Points& points, const std::array<detail::coordinate_t<Points>, 2>& target) {
     using T = detail::coordinate_t<Points>;
@@ -110,7 +127,7 @@ auto translated_to_centroid(const Points& points, const std::array<detail::coord
     if (!c) return R(c.status());
     affine_map<T> f;
     f.b = {T(target[0] - (*c)[0]), T(target[1] - (*c)[1])};
-    return R(transformed(points, f));
+    return detail::finite_image(transformed(points, f));
 }
 
 namespace detail {
@@ -134,7 +151,8 @@ bool square_root_of(const T& v, T& root) {
 /// square of a rational (a rational scale); otherwise unreachable, since no rational uniform
 /// scale gives that area (scale one axis by target_area / area with transformed() instead).
 /// Status: as centroid(), and unreachable when target_area has the other sign than the area
-/// (an affine map of positive determinant keeps the orientation), or is zero.
+/// (an affine map of positive determinant keeps the orientation), or is zero; non_finite_input
+/// also when a scaled point overflows.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& target_area) {
     using T = detail::coordinate_t<Points>;
@@ -146,10 +164,13 @@ auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& ta
     if (!(ratio > 0)) return R(status::unreachable);
     T s;
     if (!detail::square_root_of(ratio, s)) return R(status::unreachable);
-    affine_map<T> f;
-    f.a = {{{s, T(0)}, {T(0), s}}};
-    f.b = {T(c[0] - s * c[0]), T(c[1] - s * c[1])};  // c stays put
-    return R(transformed(points, f));
+    // x' = c + s (x - c), not a x + b: far from the origin b would cancel, or overflow.
+    const detail::point_access<Points> p(points);
+    std::vector<std::array<T, 2>> out;
+    out.reserve(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k)
+        out.push_back({T(c[0] + s * (p.x(k) - c[0])), T(c[1] + s * (p.y(k) - c[1]))});
+    return detail::finite_image(std::move(out));
 }
 
 /// The curve mapped about its centroid by the symmetric positive definite M whose image has the
@@ -161,7 +182,8 @@ auto scaled_to_area(const Points& points, const detail::coordinate_t<Points>& ta
 /// M is the one symmetric positive definite solution of M mu M = target / s (the matrix geometric
 /// mean, which distorts the curve least). Status: as central_moments(), and unreachable when the
 /// target is not positive definite or the curve's own second moments are not (a clockwise or
-/// degenerate curve; reverse a clockwise one first).
+/// degenerate curve; reverse a clockwise one first); non_finite_input also when a mapped point
+/// overflows.
 template <class Scheme, class Points, class = detail::enable_if_range<Points>>
 auto shaped_to_second_moments(const Points& points, const std::array<detail::coordinate_t<Points>, 3>& target) {
     using T = detail::coordinate_t<Points>;
@@ -189,15 +211,24 @@ auto shaped_to_second_moments(const Points& points, const std::array<detail::coo
         const C c = x[1] * y[0] + x[2] * y[1], d = x[1] * y[1] + x[2] * y[2];
         return sym{a * z[0] + b * z[1], a * z[1] + b * z[2], c * z[1] + d * z[2]};
     };
-    const sym mu = {C((*m)(2, 0)), C((*m)(1, 1)), C((*m)(0, 2))};
+    sym mu = {C((*m)(2, 0)), C((*m)(1, 1)), C((*m)(0, 2))};
     sym goal = {C(target[0]), C(target[1]), C(target[2])};
+    // Both divided by their traces first, so that no determinant or product overflows or
+    // underflows whatever their size: with mu = a mu1 and goal = g goal1,
+    // s = sqrt(g / a) (det goal1 / det mu1)^(1/4) and M = sqrt(g / (a s)) M1, M1 mu1 M1 = goal1.
+    const C a = mu[0] + mu[2];
+    const C g = goal[0] + goal[2];
+    if (!(a > 0) || !(g > 0)) return R(status::unreachable);
+    for (C& v : mu) v /= a;
+    for (C& v : goal) v /= g;
     if (!positive(mu) || !positive(goal)) return R(status::unreachable);
-    const C s = detail::math::sqrt(detail::math::sqrt(det(goal) / det(mu)));
-    for (C& v : goal) v /= s;
-    // M = mu^(-1/2) (mu^(1/2) goal mu^(1/2))^(1/2) mu^(-1/2).
+    const C s = detail::math::sqrt(g / a) * detail::math::sqrt(detail::math::sqrt(det(goal) / det(mu)));
+    const C scale = detail::math::sqrt(g / a) / detail::math::sqrt(s);
+    // M1 = mu1^(-1/2) (mu1^(1/2) goal1 mu1^(1/2))^(1/2) mu1^(-1/2).
     const sym h = root(mu);
     const sym h_inverse = inverse(h);
-    const sym map = product(h_inverse, root(product(h, goal, h)), h_inverse);
+    sym map = product(h_inverse, root(product(h, goal, h)), h_inverse);
+    for (C& v : map) v *= scale;
     const C cx = C(m->centroid[0]);
     const C cy = C(m->centroid[1]);
     // Applied as x' = c + M (x - c), not as a x + b: far from the origin b would cancel.
@@ -209,7 +240,7 @@ auto shaped_to_second_moments(const Points& points, const std::array<detail::coo
         const C dy = C(p.y(k)) - cy;
         out.push_back({T(cx + map[0] * dx + map[1] * dy), T(cy + map[1] * dx + map[2] * dy)});
     }
-    return R(std::move(out));
+    return detail::finite_image(std::move(out));
 }
 
 }  // namespace submoments

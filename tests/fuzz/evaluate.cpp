@@ -2,8 +2,10 @@
 // the point type (float or double) and the call; the rest are the coordinates' bytes, so every
 // double or float is reachable: subnormals, ±0, NaN, infinities, 1e300. Invariants (abort on
 // failure): no crash or undefined behaviour; a result that is ok is finite; mass, area of the
-// descriptors and extruded mass are never negative; for double points of moderate size, the
-// area is within its rounding bound of the exact area of the same points.
+// descriptors and extruded mass are never negative; the design functions' points are finite when
+// ok; for double points of moderate size, the area is within its rounding bound of the exact area
+// of the same points.
+#include <submoments/design.hpp>
 #include <submoments/rational.hpp>
 
 #include <array>
@@ -102,6 +104,17 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
             }
             break;
         }
+        case 4: {
+            const auto require_finite_points = [&](const auto& r) {
+                if (!r) return;
+                require(r->size() == p.size());
+                for (const auto& v : *r) require(finite(v[0]) && finite(v[1]));
+            };
+            require_finite_points(submoments::translated_to_centroid<Scheme>(p, {T(1), T(-2)}));
+            require_finite_points(submoments::scaled_to_area<Scheme>(p, T(2)));
+            require_finite_points(submoments::shaped_to_second_moments<Scheme>(p, {T(2), T(0.5), T(1)}));
+            break;
+        }
         default: {
             if (p.size() < 4 || p.size() > 64) break;
             auto edited = p;
@@ -137,8 +150,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size < 1) return 0;
     const int selector = data[0];
     const int scheme = selector % submoments::builtin_scheme_count;
-    const int call = (selector / submoments::builtin_scheme_count) % 5;
-    const bool single = (selector / (5 * submoments::builtin_scheme_count)) % 2 == 1;
+    constexpr int calls = 6;
+    const int call = (selector / submoments::builtin_scheme_count) % calls;
+    const bool single = (selector / (calls * submoments::builtin_scheme_count)) % 2 == 1;
     if (single) {
         run<float>(scheme, call, data + 1, size - 1);
     } else {

@@ -154,6 +154,24 @@ TEST_CASE("design: prescribed principal axes and moments by an affine map, every
             CHECK(mass->principal_angle == Approx(0.4).epsilon(1e-10));
         }
     });
+    // Curves so large or small that det(mu) overflows or underflows in double (mu ~ size^4, its
+    // determinant ~ size^8), though every moment and every result point fits.
+    for (double size : {1e-60, 1e60}) {
+        using S = sm::cubic_bspline;
+        auto star = test::random_star(rng, 12);
+        for (auto& v : star) v = {v[0] * size, v[1] * size};
+        const double c = std::cos(0.4), s = std::sin(0.4), size4 = size * size * size * size;
+        const double l1 = 0.3 * size4, l2 = 0.05 * size4;
+        const std::array<double, 3> target = {l1 * c * c + l2 * s * s, (l1 - l2) * c * s, l1 * s * s + l2 * c * c};
+        const auto r = sm::shaped_to_second_moments<S>(star, target);
+        INFO("size " << size);
+        REQUIRE(r);
+        const auto after = sm::central_moments<S, 2>(*r);
+        REQUIRE(after);
+        CHECK(std::fabs((*after)(2, 0) - target[0]) <= 1e-12 * l1);
+        CHECK(std::fabs((*after)(1, 1) - target[1]) <= 1e-12 * l1);
+        CHECK(std::fabs((*after)(0, 2) - target[2]) <= 1e-12 * l1);
+    }
     const auto p = test::random_star(rng, 10);
     CHECK(sm::shaped_to_second_moments<sm::chaikin>(p, {1.0, 2.0, 1.0}).status() == sm::status::unreachable);
     CHECK(sm::shaped_to_second_moments<sm::chaikin>(test::reversed(p), {1.0, 0.0, 1.0}).status() ==
