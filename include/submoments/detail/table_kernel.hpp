@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "chunk_frame.hpp"
@@ -124,11 +125,23 @@ constexpr std::size_t run_length() {
 }
 
 /// The prefix of a group: its d + 1 factors as frame indices (x at i, y at y_start + i,
-/// relative to the facet). Slots past d + 1 are unused.
+/// relative to the facet). Always four slots (those past d + 1 unused), so that the kernel
+/// reads a group's indices with one load instead of one per factor: loads, not arithmetic,
+/// are what the kernel has least of.
 template <int D>
-struct prefix {
-    std::uint16_t factor[D + 1] = {};
+struct alignas(8) prefix {
+    static_assert(D <= 3, "four factors fit in one 64-bit word");
+    std::uint16_t factor[4] = {};
 };
+
+/// Where factor[i] is in the 64-bit word of a prefix's four slots.
+constexpr int factor_shift(int i) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return 16 * (3 - i);
+#else
+    return 16 * i;
+#endif
+}
 
 /// The program of the moments of degree D: their groups sorted by first leaf e and number of
 /// leaves c (and by moment), so
@@ -207,11 +220,19 @@ SUBMOMENTS_KERNEL_INLINE void load_leaves(const double* frame, V* y, std::intege
 }
 
 /// sum over j of c[j] * y[e0 + j] (and of |c[j]| |y[e0 + j]|): a group's leaves, with the
-/// first leaf and their number fixed, so that the y[...] are registers.
+/// first leaf and their number fixed, so that the y[...] are registers. From four leaves on in
+/// two chains (even and odd j), so that a group waits for half as many multiply-adds in a row.
 template <int e0, bool with_magnitude, class V, int... j>
 SUBMOMENTS_KERNEL_INLINE void sum_leaves(const double* c, const V* y, const V* y_magnitude, V& sum,
                                               V& magnitude_sum, std::integer_sequence<int, j...>) {
-    ((sum += c[j] * y[e0 + j]), ...);
+    constexpr int leaves = sizeof...(j);
+    if constexpr (leaves >= 4) {
+        V odd{};
+        ((j % 2 == 0 ? (sum += c[j] * y[e0 + j]) : (odd += c[j] * y[e0 + j])), ...);
+        sum += odd;
+    } else {
+        ((sum += c[j] * y[e0 + j]), ...);
+    }
     if constexpr (with_magnitude) ((magnitude_sum += math::fabs(c[j]) * y_magnitude[e0 + j]), ...);
 }
 
@@ -231,12 +252,13 @@ SUBMOMENTS_KERNEL_INLINE void add_run(const double* frame, const V* y, const V* 
     if constexpr (end > begin) {  // most runs have no group
         const auto add_group = [&](std::size_t g, const double* coefficient, V& into, V& into_magnitude)
                                    SUBMOMENTS_INLINE_LAMBDA {
-            const table_program::prefix<D>& pr = program.prefix_of[g];
+            std::uint64_t word;
+            std::memcpy(&word, program.prefix_of[g].factor, sizeof word);
             V product_of_prefix;
-            load(product_of_prefix, frame + pr.factor[0]);
+            load(product_of_prefix, frame + ((word >> table_program::factor_shift(0)) & 0xffff));
             for (int i = 1; i <= d; ++i) {
                 V factor;
-                load(factor, frame + pr.factor[i]);
+                load(factor, frame + ((word >> table_program::factor_shift(i)) & 0xffff));
                 product_of_prefix *= factor;
             }
             V sum{};
