@@ -12,7 +12,8 @@
 /// shapes. For the generated tags in float and double the table kernel runs backwards
 /// (detail/table_gradient.hpp: the derivatives of each group, on the same vectors of facets as
 /// moments()), or for the B-spline schemes their quadrature (detail/quadrature_gradient.hpp),
-/// chunk by chunk (detail/gradient_points.hpp); schemes solved at run time, long double and
+/// chunk by chunk (detail/gradient_points.hpp), and for the linear scheme each point from its
+/// two edges (detail/polygon_gradient.hpp); schemes solved at run time, long double and
 /// mpq_class go term by term, at about (d + 2) times the terms of the form per control point.
 
 #include <algorithm>
@@ -29,6 +30,7 @@
 #include "detail/math.hpp"
 #include "detail/moment_index.hpp"
 #include "detail/points.hpp"
+#include "detail/polygon_gradient.hpp"
 #include "detail/shift.hpp"
 #include "detail/table_gradient.hpp"
 
@@ -93,7 +95,9 @@ struct tag_terms {
     template <int D, class T, class Local, class Point>
     bool double_gradients(const Local& local, std::size_t n, const moment_shift<D, double>& shift, Point* out,
                           std::vector<double>& scratch) const {
-        if constexpr (Scheme::bspline_order != 0) {  // as moments() (contract.hpp)
+        if constexpr (Scheme::bspline_order == 2) {  // the linear scheme: each point from its neighbours
+            return polygon_gradient_points<D, T>(local, n, shift, out);
+        } else if constexpr (Scheme::bspline_order != 0) {  // as moments() (contract.hpp)
             return quadrature_gradient_points<Scheme::support, D, T>(local, n, shift, out, scratch);
         } else {
             if (n >= static_cast<std::size_t>(Scheme::support - 1))

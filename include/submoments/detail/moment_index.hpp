@@ -9,4 +9,17 @@ constexpr int moment_count(int D) { return (D + 1) * (D + 2) / 2; }
 /// Position of M_{p,q} in that order: mu(p, q) = (p+q)(p+q+1)/2 + q.
 constexpr int moment_index(int p, int q) { return (p + q) * (p + q + 1) / 2 + q; }
 
+/// The degree p + q of the moment at position mu.
+constexpr int moment_degree(int mu) {
+    int d = 0;
+    while (moment_count(d) <= mu) ++d;
+    return d;
+}
+
+/// q of the moment at position mu.
+constexpr int moment_q(int mu) { return mu - moment_count(moment_degree(mu) - 1); }
+
+/// p of the moment at position mu.
+constexpr int moment_p(int mu) { return moment_degree(mu) - moment_q(mu); }
+
 }  // namespace submoments::detail

@@ -11,6 +11,8 @@
 
 #include <cstring>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "math.hpp"
 
@@ -53,6 +55,19 @@ SUBMOMENTS_VECTOR_CODE_BEGIN
 #define SUBMOMENTS_KERNEL_INLINE inline
 #define SUBMOMENTS_INLINE_LAMBDA
 #endif
+
+template <class F, int... k>
+SUBMOMENTS_KERNEL_INLINE void unrolled_sequence(F& f, std::integer_sequence<int, k...>) {
+    (f(std::integral_constant<int, k>{}), ...);
+}
+
+/// f(std::integral_constant<int, k>{}) for k = 0 .. N-1: a loop unrolled before the compilers
+/// see it, so that the arrays of vectors it indexes (decltype(k)::value) stay in registers; the
+/// compilers unroll loops only after they have decided which arrays live in memory.
+template <int N, class F>
+SUBMOMENTS_KERNEL_INLINE void unrolled(F&& f) {
+    unrolled_sequence(f, std::make_integer_sequence<int, N>{});
+}
 
 /// Lanes of a vector type: a double is a vector of one lane.
 template <class V>
