@@ -5,7 +5,7 @@
 // to each facet, so its derivatives are c_j * P in the leaf y[e0 + j] and S times the product
 // of the other prefix factors in f_i. Per block they are summed into one vector per factor
 // position (x or y, offset 0 .. m-1: lane f holds facet f's part); the leaves' sums have
-// constant positions and stay in registers as the leaves do, and so do the first two prefix
+// constant positions and stay in registers as the leaves do, and so do the first three prefix
 // factors' over each stretch of groups that shares them. The sums of a few blocks are
 // stored, then added to the rows of the control points they belong to (facet + offset), one
 // position at a time: adding each block's vectors to the rows directly would make every block
@@ -50,6 +50,12 @@ SUBMOMENTS_KERNEL_INLINE void add_leaf_derivatives(const double* c, const V& pro
     ((leaf[e0 + j] += c[j] * product), ...);
 }
 
+/// Degrees whose programs have at most this many groups run each group as its own code, its
+/// factors' indices and the stretches of shared factors constants (no index loaded, no
+/// comparison per group); larger programs keep the loop over groups, which compiles in far
+/// less time.
+inline constexpr std::size_t gradient_unrolled_groups = 160;
+
 /// The derivatives of the groups of run key(mu, e0, leaves) of one block.
 template <class Table, int D, int mu, int e0, int leaves, class V>
 SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* leaf, const block_positions& g) {
@@ -62,32 +68,18 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
     constexpr std::size_t begin = program.begin[key];
     constexpr std::size_t end = program.begin[key + 1];
     if constexpr (end > begin) {
-        const double* coefficient = program.coefficient + program.coefficient_begin[key];
+        const double* const coefficients = program.coefficient + program.coefficient_begin[key];
         // Named vectors, not arrays indexed in loops: the compilers would keep such arrays in
         // memory (see table_kernel.hpp).
         static_assert(d <= 3, "the prefix of a degree-3 moment has four factors");
-        const auto position = [](int at) { return at < y_start ? at : at - y_start + m; };
-        // The table is sorted by offsets, so a run's groups come in long stretches with the
-        // same first factor: its derivative is summed in a register and added to its position
-        // once per stretch.
-        int first_at = program.prefix_of[begin].factor[0];
+        const auto position = [](int at) SUBMOMENTS_INLINE_LAMBDA { return at < y_start ? at : at - y_start + m; };
+        // The table is sorted by offsets, so a run's groups come in stretches with the same
+        // first factor, and shorter ones with the same second and third: their derivatives are
+        // summed in registers and added to their positions once per stretch.
         V first_sum{};
-        int second_at = program.prefix_of[begin].factor[d >= 1 ? 1 : 0];  // and for the second one
         V second_sum{};
-        for (std::size_t group = begin; group < end; ++group, coefficient += leaves) {
-            const std::uint16_t* at = program.prefix_of[group].factor;
-            if (at[0] != first_at) {
-                g.add(position(first_at), first_sum);
-                first_sum = V{};
-                first_at = at[0];
-            }
-            if constexpr (d >= 1) {
-                if (at[1] != second_at) {
-                    g.add(position(second_at), second_sum);
-                    second_sum = V{};
-                    second_at = at[1];
-                }
-            }
+        V third_sum{};
+        const auto group = [&](const std::uint16_t* at, const double* coefficient) SUBMOMENTS_INLINE_LAMBDA {
             V f0;
             V f1{};
             V f2{};
@@ -113,21 +105,62 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
                 second_sum += sum * f0;
                 first_sum += sum * f1;
             } else if constexpr (d == 2) {
-                g.add(position(at[2]), V(sum * b1));
+                third_sum += sum * b1;
                 const V after = sum * f2;
                 second_sum += after * f0;
                 first_sum += after * f1;
             } else {
                 g.add(position(at[3]), V(sum * b2));
                 V after = sum * f3;
-                g.add(position(at[2]), V(after * b1));
+                third_sum += after * b1;
                 after *= f2;
                 second_sum += after * f0;
                 first_sum += after * f1;
             }
+        };
+        // Adds the sum of factor i (an integral_constant) to its position `at` and clears it.
+        const auto flush = [&](auto i, int at) SUBMOMENTS_INLINE_LAMBDA {
+            constexpr int factor = decltype(i)::value;
+            if constexpr (factor == 0) {
+                g.add(position(at), first_sum);
+                first_sum = V{};
+            } else if constexpr (factor == 1) {
+                g.add(position(at), second_sum);
+                second_sum = V{};
+            } else {
+                g.add(position(at), third_sum);
+                third_sum = V{};
+            }
+        };
+        constexpr int held = d < 2 ? d + 1 : 3;  // the factors summed in registers
+        if constexpr (program_type::groups <= gradient_unrolled_groups) {
+            unrolled<static_cast<int>(end - begin)>([&](auto k) SUBMOMENTS_INLINE_LAMBDA {
+                constexpr std::size_t at = begin + decltype(k)::value;
+                if constexpr (at > begin) {
+                    unrolled<held>([&](auto i) SUBMOMENTS_INLINE_LAMBDA {
+                        constexpr int factor = decltype(i)::value;
+                        constexpr int before = program.prefix_of[at - 1].factor[factor];
+                        if constexpr (program.prefix_of[at].factor[factor] != before) flush(i, before);
+                    });
+                }
+                group(program.prefix_of[at].factor, coefficients + (at - begin) * leaves);
+            });
+        } else {
+            int held_at[3] = {};
+            for (int i = 0; i < held; ++i) held_at[i] = program.prefix_of[begin].factor[i];
+            const double* coefficient = coefficients;
+            for (std::size_t at = begin; at < end; ++at, coefficient += leaves) {
+                const std::uint16_t* factor = program.prefix_of[at].factor;
+                unrolled<held>([&](auto i) SUBMOMENTS_INLINE_LAMBDA {
+                    if (factor[i] != held_at[i]) {
+                        flush(i, held_at[i]);
+                        held_at[i] = factor[i];
+                    }
+                });
+                group(factor, coefficient);
+            }
         }
-        g.add(position(first_at), first_sum);
-        if constexpr (d >= 1) g.add(position(second_at), second_sum);
+        unrolled<held>([&](auto i) SUBMOMENTS_INLINE_LAMBDA { flush(i, program.prefix_of[end - 1].factor[i]); });
     }
 }
 
