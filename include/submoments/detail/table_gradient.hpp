@@ -146,17 +146,31 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
                 group(program.prefix_of[at].factor, coefficients + (at - begin) * leaves);
             });
         } else {
-            int held_at[3] = {};
-            for (int i = 0; i < held; ++i) held_at[i] = program.prefix_of[begin].factor[i];
+            int first_at = program.prefix_of[begin].factor[0];
+            int second_at = program.prefix_of[begin].factor[held > 1 ? 1 : 0];
+            int third_at = program.prefix_of[begin].factor[held > 2 ? 2 : 0];
             const double* coefficient = coefficients;
             for (std::size_t at = begin; at < end; ++at, coefficient += leaves) {
                 const std::uint16_t* factor = program.prefix_of[at].factor;
-                unrolled<held>([&](auto i) SUBMOMENTS_INLINE_LAMBDA {
-                    if (factor[i] != held_at[i]) {
-                        flush(i, held_at[i]);
-                        held_at[i] = factor[i];
+                if (factor[0] != first_at) {
+                    g.add(position(first_at), first_sum);
+                    first_sum = V{};
+                    first_at = factor[0];
+                }
+                if constexpr (held > 1) {
+                    if (factor[1] != second_at) {
+                        g.add(position(second_at), second_sum);
+                        second_sum = V{};
+                        second_at = factor[1];
                     }
-                });
+                }
+                if constexpr (held > 2) {
+                    if (factor[2] != third_at) {
+                        g.add(position(third_at), third_sum);
+                        third_sum = V{};
+                        third_at = factor[2];
+                    }
+                }
                 group(factor, coefficient);
             }
         }
