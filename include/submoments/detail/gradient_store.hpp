@@ -38,7 +38,9 @@ inline constexpr bool flat_point_gradient = std::is_same_v<T, double> && std::is
 template <int R, int r0, class V>
 SUBMOMENTS_KERNEL_INLINE void store_transposed(const V* row, unsigned char* out) {
     constexpr int W = lanes_of<V>;
-    const auto at = [&](int j) SUBMOMENTS_INLINE_LAMBDA { return out + (static_cast<std::size_t>(j) * R + static_cast<std::size_t>(r0)) * sizeof(double); };
+    const auto at = [&](int j) SUBMOMENTS_INLINE_LAMBDA {
+        return out + (static_cast<std::size_t>(j) * R + static_cast<std::size_t>(r0)) * sizeof(double);
+    };
     if constexpr (W == 4) {
         const V& a = row[r0];
         const V& b = row[r0 + 1];

@@ -151,7 +151,8 @@ SUBMOMENTS_KERNEL_INLINE void add_probe(const V* v, V& probe) {
 /// The gradients of the chunk's points (the frame's from its second on) into out[0 .. points).
 /// False when one is not finite.
 template <int D, class V, class T, class Point>
-SUBMOMENTS_KERNEL_INLINE bool polygon_chunk(const polygon_frame& frame, int points, const moment_shift<D, double>& shift, Point* out) {
+SUBMOMENTS_KERNEL_INLINE bool polygon_chunk(const polygon_frame& frame, int points,
+                                            const moment_shift<D, double>& shift, Point* out) {
     constexpr int W = lanes_of<V>;
     constexpr int rows = 2 * moment_count(D);
     const polygon_rule<D> rule;
