@@ -14,6 +14,12 @@ namespace submoments::detail {
 SUBMOMENTS_VECTOR_CODE_BEGIN
 
 inline constexpr int frame_chunk = 256;  // facets per chunk: the buffer stays in L1
+
+/// The length of the chunk of at most `chunk` items that starts at `start` of n.
+inline int chunk_length(std::size_t n, std::size_t start, int chunk = frame_chunk) {
+    const std::size_t rest = n - start;
+    return rest < static_cast<std::size_t>(chunk) ? static_cast<int>(rest) : chunk;
+}
 inline constexpr int frame_block_max = 8;  // the widest block of facets a kernel reads at once
 
 /// Coordinates of one chunk: x[i] = data[i], y[i] = data[y_start + i], i < count + m - 1.

@@ -209,8 +209,7 @@ SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Kernels& kernels, const Loca
     std::array<compensated_sum, count_of_moments + 1> total{};
     chunk_frame<m> frame;
     for (std::size_t start = 0; start < n; start += frame_chunk) {
-        const std::size_t rest = n - start;
-        const int count = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
+        const int count = chunk_length(n, start);
         fill_frame(frame, local, n, start, count);
         if (!frame_finite<V>(frame, count + m - 1)) return false;
         chunk_result r;

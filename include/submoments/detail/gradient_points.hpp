@@ -180,8 +180,7 @@ bool gradient_points(const Local& local, std::size_t n, const moment_shift<D, do
     std::fill(row, row + rows * stride, 0.0);
     chunk_frame<m> frame;
     for (std::size_t start = 0; start < n; start += frame_chunk) {
-        const std::size_t rest = n - start;
-        const int count = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
+        const int count = chunk_length(n, start);
         fill_frame(frame, local, n, start, count);
         if (!frame_finite<baseline_vector>(frame, count + m - 1)) return false;
         // Rows of stride doubles from the chunk's first point: the kernels never wrap them.
@@ -194,7 +193,7 @@ bool gradient_points(const Local& local, std::size_t n, const moment_shift<D, do
             !gradient_rows_to_points<D, T>(row + finished_from, stride, static_cast<std::size_t>(count - finished_from),
                                            shift, out + start + static_cast<std::size_t>(finished_from)))
             return false;
-        const bool last = rest <= std::size_t(frame_chunk);
+        const bool last = start + static_cast<std::size_t>(count) == n;
         for (int r = 0; r < rows; ++r) {
             double* const chunk_row = row + r * stride;
             if (last) {
@@ -222,8 +221,7 @@ bool quadrature_gradient_points(const Local& local, std::size_t n, const moment_
     chunk_frame<m> frame;
     const std::size_t back = static_cast<std::size_t>(m - 1) % n;  // the facets before the first point
     for (std::size_t start = 0; start < n; start += quadrature_chunk) {
-        const std::size_t rest = n - start;
-        const int points = rest < std::size_t(quadrature_chunk) ? static_cast<int>(rest) : quadrature_chunk;
+        const int points = chunk_length(n, start, quadrature_chunk);
         const int facets = points + m - 1;
         fill_frame(frame, local, n, start >= back ? start - back : start + n - back, facets);
         if (!frame_finite<baseline_vector>(frame, facets + m - 1)) return false;

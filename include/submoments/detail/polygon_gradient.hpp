@@ -204,8 +204,7 @@ bool polygon_gradient_points(const Local& local, std::size_t n, const moment_shi
     if (level > detected_isa()) level = isa::baseline;
     polygon_frame frame;
     for (std::size_t start = 0; start < n; start += frame_chunk) {
-        const std::size_t rest = n - start;
-        const int points = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
+        const int points = chunk_length(n, start);
         fill_frame(frame, local, n, start == 0 ? n - 1 : start - 1, points);
         if (!frame_finite<baseline_vector>(frame, points + 2)) return false;
         bool finite;

@@ -63,7 +63,7 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
     const auto& program = table_program::program_data<Table, D>;
     constexpr int m = Table::support;
     constexpr int y_start = program_type::y_start;
-    constexpr int d = table_program::degree_of(mu);
+    constexpr int d = moment_degree(mu);
     constexpr int key = program_type::key(mu, e0, leaves);
     constexpr std::size_t begin = program.begin[key];
     constexpr std::size_t end = program.begin[key + 1];
@@ -323,8 +323,7 @@ bool gradient_scheme(const Local& local, std::size_t n, double* grad, isa level 
     chunk_frame<m> frame;
     std::size_t cleared = 0;  // rows[.. cleared) are cleared
     for (std::size_t start = 0; start < n; start += frame_chunk) {
-        const std::size_t rest = n - start;
-        const int count = rest < std::size_t(frame_chunk) ? static_cast<int>(rest) : frame_chunk;
+        const int count = chunk_length(n, start);
         fill_frame(frame, local, n, start, count);
         if (!frame_finite<baseline_vector>(frame, count + m - 1)) return false;
         // The chunk adds to the points start .. start + count + m - 2 (mod n).

@@ -33,12 +33,6 @@ SUBMOMENTS_VECTOR_CODE_BEGIN
 
 namespace table_program {
 
-constexpr int degree_of(int mu) {
-    int d = 0;
-    while (moment_count(d) <= mu) ++d;
-    return d;
-}
-
 /// Offset `slot` of term t.
 template <class Table>
 constexpr int offset(std::size_t t, int slot) {
@@ -63,7 +57,7 @@ constexpr int first_moment(int d) { return d == 0 ? 0 : moment_count(d - 1); }
 template <class Table, int D, class F>
 constexpr void scan_groups(F&& f) {
     for (int mu = first_moment(D); mu < moment_count(D); ++mu) {
-        const int width = degree_of(mu) + 2;
+        const int width = moment_degree(mu) + 2;
         std::size_t begin = Table::term_begin[mu];
         for (std::size_t t = begin + 1; t <= Table::term_begin[mu + 1]; ++t) {
             if (t == Table::term_begin[mu + 1] || !same_prefix<Table>(t - 1, t, width)) {
@@ -118,7 +112,7 @@ template <class Table, int D>
 constexpr std::size_t run_length() {
     std::size_t length = 0;
     for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
-        const int last = degree_of(mu) + 1;
+        const int last = moment_degree(mu) + 1;
         length += static_cast<std::size_t>(offset<Table>(end - 1, last) - offset<Table>(begin, last) + 1);
     });
     return length;
@@ -172,7 +166,7 @@ struct program {
         arrays a{};
         // Counting sort by key: count, then place each group and its coefficients.
         for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
-            const int d = degree_of(mu);
+            const int d = moment_degree(mu);
             const int e = offset<Table>(begin, d + 1);
             a.begin[key(mu, e, offset<Table>(end - 1, d + 1) - e + 1) + 1] += 1;
         });
@@ -183,7 +177,7 @@ struct program {
         }
         std::size_t placed[keys]{};
         for_each_group<Table, D>([&](int mu, std::size_t begin, std::size_t end) {
-            const int d = degree_of(mu);
+            const int d = moment_degree(mu);
             const int xs = d - (mu - first_moment(d)) + 1;  // p + 1
             const int e = offset<Table>(begin, d + 1);
             const int c = offset<Table>(end - 1, d + 1) - e + 1;
@@ -244,7 +238,7 @@ SUBMOMENTS_KERNEL_INLINE void add_run(const double* frame, const V* y, const V* 
                                            V (&acc_magnitude)[2]) {
     using program_type = table_program::program<Table, D>;
     const auto& program = table_program::program_data<Table, D>;
-    constexpr int d = table_program::degree_of(mu);
+    constexpr int d = moment_degree(mu);
     constexpr bool with_magnitude = mu == 0;
     constexpr int key = program_type::key(mu, e0, leaves);
     constexpr std::size_t begin = program.begin[key];
