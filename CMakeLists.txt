@@ -48,7 +48,7 @@ target_include_directories(submoments INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # The compiled mode: the kernels of the built-in and run-time schemes compiled once, into a
-# static library whose users then declare instead of instantiating them (detail/compiled.hpp).
+# static library whose users then declare instead of instantiating them (detail/compiled/moment_kernels.hpp).
 if(SUBMOMENTS_BUILD_COMPILED)
   add_library(submoments_compiled STATIC src/kernels_baseline.cpp src/kernels_avx2.cpp src/kernels_avx512.cpp)
   add_library(submoments::compiled ALIAS submoments_compiled)

@@ -7,7 +7,7 @@
 // is compiled for the baseline, AVX2+FMA and AVX-512 and the widest the CPU has is taken
 // (submoments' own detected_isa), so both sides get fused multiply-adds and wide registers.
 
-#include <submoments/detail/dispatch.hpp>
+#include <submoments/detail/kernels/dispatch.hpp>
 
 #include <array>
 #include <cstddef>

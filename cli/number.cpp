@@ -1,6 +1,6 @@
 #include "number.hpp"
 
-#include <submoments/detail/nearest_double.hpp>
+#include <submoments/detail/exact/nearest_double.hpp>
 
 #include <cctype>
 #include <cmath>

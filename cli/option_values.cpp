@@ -4,7 +4,7 @@
 #include "points.hpp"
 
 #include <submoments/schemes.hpp>
-#include <submoments/solver/mask.hpp>
+#include <submoments/masks.hpp>
 
 namespace submoments_cli {
 namespace {

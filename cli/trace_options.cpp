@@ -5,7 +5,7 @@
 #include "points.hpp"
 #include "usage_text.hpp"
 
-#include <submoments/solver/mask.hpp>
+#include <submoments/masks.hpp>
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The options of `submoments trace`: which family, which tensions (a range sampled strictly
 // inside, exhibits), which of them count as valid, and what to print or draw. A family's
-// defaults are the paper's figure (scheme_family in solver/mask.hpp).
+// defaults are the paper's figure (scheme_family in masks.hpp).
 
 #include <gmpxx.h>
 

@@ -1,6 +1,6 @@
 #include "emit.hpp"
 
-#include <submoments/detail/nearest_double.hpp>
+#include <submoments/detail/exact/nearest_double.hpp>
 #include <submoments/version.hpp>
 
 #include <cstdio>
@@ -283,7 +283,7 @@ std::string registry_header(const std::vector<scheme_spec>& schemes) {
     out << "}\n\n}  // namespace submoments\n\n"
         << "/// The same list for the preprocessor, X(tag, quadrature, max_degree) with quadrature 1 for the\n"
         << "/// B-spline schemes (bspline_order != 0), else 0: the compiled mode declares each scheme's\n"
-        << "/// kernels with it (detail/compiled.hpp).\n"
+        << "/// kernels with it (detail/compiled/moment_kernels.hpp).\n"
         << "#define SUBMOMENTS_BUILTIN_SCHEMES(X)";
     for (const auto& s : schemes)
         out << " \\\n    X(" << s.stem << ", " << (submoments::bspline_order(submoments::trimmed_mask(s.mask)) ? 1 : 0)

@@ -4,7 +4,7 @@
 #include "emit.hpp"
 #include "schemes.hpp"
 
-#include <submoments/solver/mask.hpp>
+#include <submoments/masks.hpp>
 #include <submoments/solver/scheme.hpp>
 
 #include <algorithm>

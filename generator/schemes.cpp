@@ -1,6 +1,6 @@
 #include "schemes.hpp"
 
-#include <submoments/solver/mask.hpp>
+#include <submoments/masks.hpp>
 
 #include <cstdlib>
 #include <iostream>
@@ -12,7 +12,7 @@ namespace {
 struct entry {
     const char* stem;
     const char* name;
-    const char* family;  // a family of solver/mask.hpp at `weights` as its tension, or nullptr
+    const char* family;  // a family of masks.hpp at `weights` as its tension, or nullptr
     const char* weights; // the tension of the family, or the mask "a0,..,am"
     int max_degree;        // of the double table
     int exact_max_degree;  // of the exact table (mpq_class points) and the tests' tensors

@@ -22,7 +22,7 @@ struct scheme_spec {
 };
 
 /// The built-in schemes, in the order the library lists them. Add a scheme here (a mask, or a
-/// family of solver/mask.hpp with its tension) and regenerate: everything else follows.
+/// family of masks.hpp with its tension) and regenerate: everything else follows.
 std::vector<scheme_spec> builtin_schemes();
 
 }  // namespace generator

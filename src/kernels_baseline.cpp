@@ -1,7 +1,7 @@
 // The compiled mode's chunk kernels (moments, gradients, run-time schemes) for the baseline
-// instruction set (detail/compiled.hpp).
+// instruction set (detail/compiled/moment_kernels.hpp).
 #define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION template
 #define SUBMOMENTS_DETAIL_KERNEL_ISA baseline
-#include <submoments/detail/compiled.hpp>
-#include <submoments/detail/compiled_gradients.hpp>
-#include <submoments/detail/compiled_runtime.hpp>
+#include <submoments/detail/compiled/moment_kernels.hpp>
+#include <submoments/detail/compiled/gradient_kernels.hpp>
+#include <submoments/detail/compiled/runtime_kernels.hpp>

@@ -7,7 +7,7 @@
 #include <cassert>
 #include <cstddef>
 
-#include "detail/local_centroid.hpp"
+#include "detail/evaluation/local_centroid.hpp"
 #include "moments.hpp"
 
 namespace submoments {

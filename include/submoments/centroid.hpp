@@ -5,7 +5,7 @@
 #include <array>
 #include <cstddef>
 
-#include "detail/local_centroid.hpp"
+#include "detail/evaluation/local_centroid.hpp"
 #include "moments.hpp"
 
 namespace submoments {

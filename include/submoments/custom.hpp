@@ -23,17 +23,17 @@
 #include <utility>
 #include <vector>
 
-#include "detail/nearest_double.hpp"
-#include "detail/runtime_kernel.hpp"
+#include "detail/exact/nearest_double.hpp"
+#include "detail/kernels/runtime_kernel.hpp"
 
 #if defined(SUBMOMENTS_COMPILED)
-#include "detail/compiled_runtime.hpp"  // the kernels are in the library submoments::compiled
+#include "detail/compiled/runtime_kernels.hpp"  // the kernels are in the library submoments::compiled
 #endif
 #include "extrusion.hpp"
 #include "gradient.hpp"
 #include "rational.hpp"
 #include "shape_moments.hpp"
-#include "solver/mask.hpp"
+#include "masks.hpp"
 #include "solver/scheme.hpp"
 
 namespace submoments {

@@ -21,9 +21,9 @@
 
 #include "central_moments.hpp"
 #include "centroid.hpp"
-#include "detail/math.hpp"
-#include "detail/moment_index.hpp"
-#include "detail/points.hpp"
+#include "detail/numeric/math.hpp"
+#include "detail/numeric/moment_index.hpp"
+#include "detail/points/point_access.hpp"
 #include "moments.hpp"
 #include "status.hpp"
 

@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "detail/points.hpp"
+#include "detail/points/point_access.hpp"
 #include "submoments.hpp"
 
 namespace submoments::detail {

@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <utility>
 
-#include "detail/local_centroid.hpp"
-#include "detail/orientation.hpp"
+#include "detail/evaluation/local_centroid.hpp"
+#include "detail/evaluation/orientation.hpp"
 #include "moments.hpp"
 
 namespace submoments {

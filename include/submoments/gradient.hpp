@@ -10,10 +10,10 @@
 ///
 /// The tool for editing a curve while its moments stay put (preserve.hpp) and for optimising
 /// shapes. For the generated tags in float and double the table kernel runs backwards
-/// (detail/table_gradient.hpp: the derivatives of each group, on the same vectors of facets as
-/// moments()), or for the B-spline schemes their quadrature (detail/quadrature_gradient.hpp),
-/// chunk by chunk (detail/gradient_points.hpp), and for the linear scheme each point from its
-/// two edges (detail/polygon_gradient.hpp); schemes solved at run time, long double and
+/// (detail/gradients/table_gradient.hpp: the derivatives of each group, on the same vectors of facets as
+/// moments()), or for the B-spline schemes their quadrature (detail/gradients/quadrature_gradient.hpp),
+/// chunk by chunk (detail/gradients/gradient_points.hpp), and for the linear scheme each point from its
+/// two edges (detail/gradients/polygon_gradient.hpp); schemes solved at run time, long double and
 /// mpq_class go term by term, at about (d + 2) times the terms of the form per control point.
 
 #include <algorithm>
@@ -24,18 +24,18 @@
 #include <type_traits>
 #include <vector>
 
-#include "detail/evaluate.hpp"
-#include "detail/form_gradient.hpp"
-#include "detail/gradient_points.hpp"
-#include "detail/math.hpp"
-#include "detail/moment_index.hpp"
-#include "detail/points.hpp"
-#include "detail/polygon_gradient.hpp"
-#include "detail/shift.hpp"
-#include "detail/table_gradient.hpp"
+#include "detail/evaluation/evaluate.hpp"
+#include "detail/gradients/form_gradient.hpp"
+#include "detail/gradients/gradient_points.hpp"
+#include "detail/numeric/math.hpp"
+#include "detail/numeric/moment_index.hpp"
+#include "detail/points/point_access.hpp"
+#include "detail/gradients/polygon_gradient.hpp"
+#include "detail/numeric/moment_shift.hpp"
+#include "detail/gradients/table_gradient.hpp"
 
 #if defined(SUBMOMENTS_COMPILED)
-#include "detail/compiled_gradients.hpp"  // the kernels are in the library submoments::compiled
+#include "detail/compiled/gradient_kernels.hpp"  // the kernels are in the library submoments::compiled
 #endif
 #include "schemes.hpp"
 #include "status.hpp"

@@ -8,8 +8,8 @@
 #include <array>
 #include <cstddef>
 
-#include "detail/local_centroid.hpp"
-#include "detail/orientation.hpp"
+#include "detail/evaluation/local_centroid.hpp"
+#include "detail/evaluation/orientation.hpp"
 #include "moments.hpp"
 
 namespace submoments {

@@ -6,10 +6,10 @@
 #include <cstddef>
 #include <utility>
 
-#include "detail/evaluate.hpp"
-#include "detail/moment_index.hpp"
-#include "detail/points.hpp"
-#include "detail/shift.hpp"
+#include "detail/evaluation/evaluate.hpp"
+#include "detail/numeric/moment_index.hpp"
+#include "detail/points/point_access.hpp"
+#include "detail/numeric/moment_shift.hpp"
 #include "schemes.hpp"
 #include "status.hpp"
 

@@ -22,8 +22,8 @@
 
 #include "area.hpp"
 #include "central_moments.hpp"
-#include "detail/math.hpp"
-#include "detail/points.hpp"
+#include "detail/numeric/math.hpp"
+#include "detail/points/point_access.hpp"
 #include "gradient.hpp"
 #include "moments.hpp"
 #include "status.hpp"

@@ -18,9 +18,9 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "detail/evaluate.hpp"
-#include "detail/exact_contract.hpp"
-#include "detail/math.hpp"
+#include "detail/evaluation/evaluate.hpp"
+#include "detail/exact/exact_contract.hpp"
+#include "detail/numeric/math.hpp"
 #include "submoments.hpp"
 #include "tables/builtin_exact.hpp"
 

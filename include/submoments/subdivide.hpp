@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "detail/evaluate.hpp"
-#include "detail/points.hpp"
+#include "detail/evaluation/evaluate.hpp"
+#include "detail/points/point_access.hpp"
 #include "schemes.hpp"
 
 namespace submoments {

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "custom.hpp"
-#include "detail/rational_interpolation.hpp"
+#include "detail/exact/rational_interpolation.hpp"
 
 namespace submoments {
 

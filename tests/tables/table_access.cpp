@@ -1,6 +1,6 @@
 #include "table_access.hpp"
 
-#include <submoments/detail/exact_contract.hpp>
+#include <submoments/detail/exact/exact_contract.hpp>
 #include <submoments/tables/builtin_exact.hpp>
 
 #include "data/tensors.hpp"

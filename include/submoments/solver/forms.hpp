@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "dixon.hpp"
-#include "mask.hpp"
+#include "../masks.hpp"
 #include "modular.hpp"
 
 namespace submoments::solver {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "forms.hpp"
-#include "mask.hpp"
+#include "../masks.hpp"
 
 namespace submoments::solver {
 

@@ -23,8 +23,8 @@
 #include <utility>
 
 #include "chunk_frame.hpp"
-#include "math.hpp"
-#include "moment_index.hpp"
+#include "../numeric/math.hpp"
+#include "../numeric/moment_index.hpp"
 #include "simd.hpp"
 
 namespace submoments::detail {

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <type_traits>
 
-#include "moment_index.hpp"
-#include "simd.hpp"
+#include "../numeric/moment_index.hpp"
+#include "../kernels/simd.hpp"
 
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_shufflevector)

@@ -1,23 +1,23 @@
 #pragma once
 // The gradients of a B-spline scheme's moments by quadrature, as moments() computes the moments
-// themselves (gauss_kernel.hpp): far fewer operations than the table run backwards
+// themselves (kernels/gauss_kernel.hpp): far fewer operations than the table run backwards
 // (table_gradient.hpp).
 
 #include <cstddef>
 
-#include "chunk_frame.hpp"
-#include "contract.hpp"
-#include "dispatch.hpp"
-#include "gauss_kernel.hpp"
-#include "moment_index.hpp"
-#include "simd.hpp"
+#include "../kernels/chunk_frame.hpp"
+#include "../kernels/contract.hpp"
+#include "../kernels/dispatch.hpp"
+#include "../kernels/gauss_kernel.hpp"
+#include "../numeric/moment_index.hpp"
+#include "../kernels/simd.hpp"
 
 namespace submoments::detail {
 
 SUBMOMENTS_VECTOR_CODE_BEGIN
 
 /// The derivatives of every moment of degree <= D for the block of a B-spline scheme at
-/// `frame`, by its quadrature (gauss_kernel.hpp). Moving the boundary moves M_{p,q} by the
+/// `frame`, by its quadrature (kernels/gauss_kernel.hpp). Moving the boundary moves M_{p,q} by the
 /// integral of x^p y^q along its normal, so with the facet P(t) = sum_i b_i(t) P_i
 ///   dM_{p,q}/dx_i = int X^p Y^q Y' b_i dt,  dM_{p,q}/dy_i = -int X^p Y^q X' b_i dt
 /// (the form's derivative, integrated by parts: the ends cancel between neighbouring facets

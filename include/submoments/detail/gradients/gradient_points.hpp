@@ -9,12 +9,12 @@
 #include <utility>
 #include <vector>
 
-#include "chunk_frame.hpp"
-#include "dispatch.hpp"
-#include "moment_index.hpp"
+#include "../kernels/chunk_frame.hpp"
+#include "../kernels/dispatch.hpp"
+#include "../numeric/moment_index.hpp"
 #include "quadrature_gradient.hpp"
-#include "shift.hpp"
-#include "simd.hpp"
+#include "../numeric/moment_shift.hpp"
+#include "../kernels/simd.hpp"
 #include "table_gradient.hpp"
 
 namespace submoments::detail {

@@ -1,10 +1,10 @@
 #pragma once
 // The compiled mode's kernels of schemes solved at run time (runtime_kernel.hpp), declared as
-// compiled.hpp declares the built-in schemes': each degree 0 .. runtime_max_degree, and
+// moment_kernels.hpp declares the built-in schemes': each degree 0 .. runtime_max_degree, and
 // quadrature of each B-spline order 2 .. runtime_quadrature_orders through each degree.
 
-#include "compiled.hpp"
-#include "runtime_kernel.hpp"
+#include "moment_kernels.hpp"
+#include "../kernels/runtime_kernel.hpp"
 
 #define SUBMOMENTS_DETAIL_RUNTIME_KERNEL_FOR(isa, ...)                        \
     SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void runtime_job_##isa<__VA_ARGS__>( \

@@ -1,11 +1,11 @@
 #pragma once
 // The derivatives of a global form in the control points, term by term, in any arithmetic:
-// for gradient.hpp (floating point) and exact_contract.hpp (integers and rationals).
+// for gradient.hpp (floating point) and exact/exact_contract.hpp (integers and rationals).
 
 #include <cstddef>
 #include <cstdint>
 
-#include "moment_index.hpp"
+#include "../numeric/moment_index.hpp"
 
 namespace submoments::detail {
 

@@ -16,8 +16,8 @@
 #include "chunk_frame.hpp"
 #include "contract.hpp"
 #include "gauss_kernel.hpp"
-#include "math.hpp"
-#include "moment_index.hpp"
+#include "../numeric/math.hpp"
+#include "../numeric/moment_index.hpp"
 #include "simd.hpp"
 
 namespace submoments::detail {

@@ -24,7 +24,7 @@
 #include "chunk_frame.hpp"
 #include "dispatch.hpp"
 #include "gauss_kernel.hpp"
-#include "moment_index.hpp"
+#include "../numeric/moment_index.hpp"
 #include "simd.hpp"
 #include "table_kernel.hpp"
 

@@ -1,12 +1,12 @@
 #pragma once
-// The compiled mode's gradient kernels of the built-in schemes, declared as compiled.hpp declares
+// The compiled mode's gradient kernels of the built-in schemes, declared as moment_kernels.hpp declares
 // their moments' kernels, one per degree 0 .. max_degree: the table run backwards
 // (table_gradient.hpp), or for the B-spline schemes their quadrature (quadrature_gradient.hpp),
 // which has no AVX-512 kernel (AVX2 serves there).
 
-#include "compiled.hpp"
-#include "quadrature_gradient.hpp"
-#include "table_gradient.hpp"
+#include "moment_kernels.hpp"
+#include "../gradients/quadrature_gradient.hpp"
+#include "../gradients/table_gradient.hpp"
 
 #define SUBMOMENTS_DETAIL_GRADIENT_KERNEL_FOR(isa, tag, d)                                   \
     SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION void gradient_job_##isa<::submoments::tag, d>( \

@@ -9,19 +9,19 @@
 // the two edges at P_k, b its basis function on each. Y' and X' are constant on an edge, so
 //   dM/dx_k = (y_k - y_{k-1}) K_before + (y_{k+1} - y_k) K_after, dM/dy_k likewise with -X',
 //   K_before = int X^p Y^q t dt on the edge before, K_after = int X^p Y^q (1 - t) dt after,
-// each by the Gauss nodes of the moments (gauss_kernel.hpp), which integrate it exactly;
+// each by the Gauss nodes of the moments (kernels/gauss_kernel.hpp), which integrate it exactly;
 // K = 1/2 for M_{0,0}.
 
 #include <cstddef>
 
-#include "chunk_frame.hpp"
-#include "contract.hpp"
-#include "dispatch.hpp"
-#include "gauss_kernel.hpp"
+#include "../kernels/chunk_frame.hpp"
+#include "../kernels/contract.hpp"
+#include "../kernels/dispatch.hpp"
+#include "../kernels/gauss_kernel.hpp"
 #include "gradient_store.hpp"
-#include "moment_index.hpp"
-#include "shift.hpp"
-#include "simd.hpp"
+#include "../numeric/moment_index.hpp"
+#include "../numeric/moment_shift.hpp"
+#include "../kernels/simd.hpp"
 
 namespace submoments::detail {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstddef>
 
-#include "../status.hpp"
+#include "../../status.hpp"
 #include "evaluate.hpp"
 
 namespace submoments::detail {

@@ -12,8 +12,8 @@
 // The library's sources define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION as `template` and include
 // this header per instruction set; everyone else gets `extern template`.
 
-#include "../tables/builtin.hpp"
-#include "contract.hpp"
+#include "../../tables/builtin.hpp"
+#include "../kernels/contract.hpp"
 
 #ifndef SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION
 #define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION extern template

@@ -10,8 +10,8 @@
 #include <cstddef>
 
 #include "chunk_frame.hpp"
-#include "math.hpp"
-#include "moment_index.hpp"
+#include "../numeric/math.hpp"
+#include "../numeric/moment_index.hpp"
 #include "simd.hpp"
 
 namespace submoments::detail {

@@ -14,7 +14,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "math.hpp"
+#include "../numeric/math.hpp"
 
 namespace submoments::detail {
 

@@ -8,16 +8,16 @@
 #include <limits>
 #include <type_traits>
 
-#include "../status.hpp"
-#include "../version.hpp"
-#include "contract.hpp"
-#include "math.hpp"
-#include "moment_index.hpp"
-#include "points.hpp"
-#include "shift.hpp"
+#include "../../status.hpp"
+#include "../../version.hpp"
+#include "../kernels/contract.hpp"
+#include "../numeric/math.hpp"
+#include "../numeric/moment_index.hpp"
+#include "../points/point_access.hpp"
+#include "../numeric/moment_shift.hpp"
 
 #if defined(SUBMOMENTS_COMPILED)
-#include "compiled.hpp"  // the kernels are in the library submoments::compiled
+#include "../compiled/moment_kernels.hpp"  // the kernels are in the library submoments::compiled
 #endif
 
 namespace submoments::detail {
@@ -39,7 +39,7 @@ struct local_moments {
 };
 
 struct exact_form_view;
-/// The exact table of a generated tag, decoded (exact_contract.hpp; mpq_class only).
+/// The exact table of a generated tag, decoded (exact/exact_contract.hpp; mpq_class only).
 template <class Scheme>
 const exact_form_view& exact_view_of();
 

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "../solver/dixon.hpp"
+#include "../../solver/dixon.hpp"
 
 namespace submoments::detail {
 

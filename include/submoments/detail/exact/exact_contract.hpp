@@ -14,8 +14,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "form_gradient.hpp"
-#include "moment_index.hpp"
+#include "../gradients/form_gradient.hpp"
+#include "../numeric/moment_index.hpp"
 
 namespace submoments::detail {
 

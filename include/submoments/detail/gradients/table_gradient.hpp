@@ -1,5 +1,5 @@
 #pragma once
-// The gradients of a generated tag's moments, on the table kernel's program (table_kernel.hpp):
+// The gradients of a generated tag's moments, on the table kernel's program (kernels/table_kernel.hpp):
 // the same frame, blocks of W facets and groups, run backwards. A group adds
 //   P * S,  P = f_0 * .. * f_d (its prefix factors),  S = sum_j c_j * y[e0 + j] (its leaves)
 // to each facet, so its derivatives are c_j * P in the leaf y[e0 + j] and S times the product
@@ -16,12 +16,12 @@
 #include <cstdint>
 #include <utility>
 
-#include "chunk_frame.hpp"
-#include "contract.hpp"
-#include "dispatch.hpp"
-#include "moment_index.hpp"
-#include "simd.hpp"
-#include "table_kernel.hpp"
+#include "../kernels/chunk_frame.hpp"
+#include "../kernels/contract.hpp"
+#include "../kernels/dispatch.hpp"
+#include "../numeric/moment_index.hpp"
+#include "../kernels/simd.hpp"
+#include "../kernels/table_kernel.hpp"
 
 namespace submoments::detail {
 
@@ -70,7 +70,7 @@ SUBMOMENTS_KERNEL_INLINE void gradient_run(const double* frame, const V* y, V* l
     if constexpr (end > begin) {
         const double* const coefficients = program.coefficient + program.coefficient_begin[key];
         // Named vectors, not arrays indexed in loops: the compilers would keep such arrays in
-        // memory (see table_kernel.hpp).
+        // memory (see kernels/table_kernel.hpp).
         static_assert(d <= 3, "the prefix of a degree-3 moment has four factors");
         const auto position = [](int at) SUBMOMENTS_INLINE_LAMBDA { return at < y_start ? at : at - y_start + m; };
         // The table is sorted by offsets, so a run's groups come in stretches with the same
@@ -271,7 +271,7 @@ SUBMOMENTS_KERNEL_INLINE void gradient_degree(const double* frame, int count, co
     (gradient_moment<Table, d, table_program::first_moment(d) + q, V>(frame, count, target), ...);
 }
 
-// One kernel per scheme, degree and instruction set, as for the moments (contract.hpp).
+// One kernel per scheme, degree and instruction set, as for the moments (kernels/contract.hpp).
 template <class Scheme, int d>
 [[gnu::noinline]] void gradient_job_baseline(const chunk_frame<Scheme::support>& frame, int count,
                                              const gradient_target& target) {
