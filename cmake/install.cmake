@@ -51,6 +51,7 @@ else()
 endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ${_submoments_arch})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/submoments)
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake

@@ -1,23 +1,24 @@
-# submoments_add_scheme: a scheme of your own as a tag, generated when the target builds.
+# submoments_add_scheme: a scheme of your own, generated when the target builds.
 #
 #   submoments_add_scheme(TARGET tgt NAME name
 #                         (FAMILY family TENSION w | MASK a0,..,am)
 #                         [DEGREE d] [EXACT_DEGREE e] [NAMESPACE ns])
 #
 # runs submoments-generate (the target submoments::generate) at build time, writing
-# <stem>.hpp (the tag ns::<stem> with its double table) and <stem>_exact.hpp (its exact table,
+# <stem>.hpp (the scheme value ns::<stem>, of type ns::<stem>_scheme, with its double table)
+# and <stem>_exact.hpp (its exact table,
 # for mpq_class points) into ${CMAKE_CURRENT_BINARY_DIR}/submoments_schemes/<tgt>/, where <stem>
 # is NAME with '-' as '_'. The headers become sources of tgt, so they are written before tgt
 # compiles and again when the generator changes, and that folder is on tgt's include path.
 #
-#   NAME       the scheme's name (letters, digits, '_' and '-'), also the tag's `name` member
+#   NAME       the scheme's name (letters, digits, '_' and '-'), also the scheme's `name` member
 #   FAMILY     a family of the generator (submoments-generate --help lists them) ...
 #   TENSION    ... at this tension, an integer or a fraction such as 1/10
 #   MASK       or the mask a0 .. am itself: a CMake list or one comma-separated string
 #   DEGREE     the largest moment degree p + q in the tables, 0 to 4 (default 2)
 #   EXACT_DEGREE  the exact table's, at most DEGREE (default DEGREE): exact tables grow fast
 #              with the degree and the support (the six-point scheme's would be 31 MB at 3)
-#   NAMESPACE  the tag's namespace (default submoments_schemes)
+#   NAMESPACE  the scheme's namespace (default submoments_schemes)
 #
 # Call it in the CMakeLists.txt that defines tgt (an executable or a library with sources).
 # tgt links submoments::submoments (or submoments::rational for the exact table) as usual.

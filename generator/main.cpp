@@ -148,17 +148,19 @@ generator::scheme_spec custom_scheme(const options& o) {
         const auto omega = submoments::parse_rational(o.tension);
         if (!omega) fail("malformed tension \"" + o.tension + "\" (want an integer or a fraction like 1/16)");
         s.tension = omega->get_str();
-        s.mask = submoments::family_mask(o.family, *omega);
+        s.mask = family->mask(*omega);
         s.description = "The " + o.family + " scheme";
     } else {
         if (!o.tension.empty()) fail("--tension goes with --family");
         const auto mask = submoments::parse_mask(o.mask_text);
-        if (!mask) fail("scheme " + o.name + ": malformed mask \"" + o.mask_text + "\" (want rationals like 1/4,3/4,3/4,1/4)");
+        if (!mask)
+            fail("scheme " + o.name + ": malformed mask \"" + o.mask_text + "\": " + std::string(mask.message()) +
+                 " (want rationals like 1/4,3/4,3/4,1/4)");
         s.mask = *mask;
         s.description = "A scheme of its own";
     }
-    const std::string problem = submoments::mask_problem(s.mask);
-    if (!problem.empty()) fail("scheme " + o.name + ": not a valid binary scheme: " + problem);
+    const auto checked = submoments::checked_mask(s.mask);
+    if (!checked) fail("scheme " + o.name + ": not a valid binary scheme: " + std::string(checked.message()));
     return s;
 }
 

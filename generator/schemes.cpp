@@ -56,7 +56,7 @@ std::vector<scheme_spec> builtin_schemes() {
             const auto omega = submoments::parse_rational(e.weights);
             if (!omega || !submoments::find_family(e.family)) broken(e.stem);
             s.tension = e.weights;
-            s.mask = submoments::family_mask(e.family, *omega);
+            s.mask = submoments::find_family(e.family)->mask(*omega);
         } else {
             const auto mask = submoments::parse_mask(e.weights);
             if (!mask) broken(e.stem);

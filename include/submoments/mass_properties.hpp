@@ -1,16 +1,18 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// @file
 /// Mass properties of the region enclosed by a subdivision curve, in the conventions of
-/// Box2D v3's b2MassData (mass, center, rotational inertia about the center of mass; note
-/// that Box2D v2's b2MassData::I is about the body origin instead), plus the central second
-/// moments and the principal axes.
+/// Box2D v3's b2MassData (mass, center, rotational inertia about the center of mass; Box2D v2's
+/// b2MassData::I is about the body origin instead: add mass * |center|^2), plus the central
+/// second moments and the principal axes.
 
 #include <array>
-#include <cstddef>
 
-#include "detail/evaluation/local_centroid.hpp"
-#include "detail/evaluation/orientation.hpp"
-#include "moments.hpp"
+#include "detail/evaluation/mass_results.hpp"
+#include "detail/schemes/scheme_moments.hpp"
+#include "points.hpp"
+#include "schemes.hpp"
+#include "status.hpp"
 
 namespace submoments {
 
@@ -32,43 +34,12 @@ struct mass_data {
     T principal_angle{};
 };
 
-namespace detail {
-
-template <class T, class C>
-result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& density) {
-    using R = result<mass_data<T>>;
-    if (local.state == status::ok && !evaluator<T>::finite(density)) return R(status::non_finite_input);
-    const auto c = local_centroid<T>(local);
-    if (c.state != status::ok) return R(c.state);
-    const auto s = second_moments_about(local, c);  // clockwise: the positive mass of the region
-    C larger;
-    C smaller;
-    C angle;
-    evaluator<T>::principal_axes(s.mu20, s.mu11, s.mu02, larger, smaller, angle);
-    const C values[] = {density * s.area, density * (s.mu20 + s.mu02), s.mu20, s.mu11, s.mu02, larger, smaller, angle};
-    T out[8];
-    for (int i = 0; i < 8; ++i) {
-        if (!evaluator<T>::finite(values[i]) || !evaluator<T>::narrow(values[i], out[i])) {
-            return R(status::non_finite_input);
-        }
-    }
-    mass_data<T> m;
-    m.mass = out[0];
-    m.center = c.center;
-    m.rotational_inertia = out[1];
-    m.mu20 = out[2];
-    m.mu11 = out[3];
-    m.mu02 = out[4];
-    m.principal_moments = {out[5], out[6]};
-    m.principal_angle = out[7];
-    return R(m);
-}
-
-}  // namespace detail
-
 /// Mass, center, rotational inertia about the center, central second moments and principal
-/// axes of the region enclosed by the limit curve of `Scheme` on `points` (as for moments()),
-/// filled with the given density.
+/// axes of the region enclosed by the limit curve of `scheme` on `points` (as for moments()),
+/// filled with `density`:
+///
+///     auto m = submoments::mass_properties(submoments::cubic_bspline, outline, 2.0f);
+///     if (m) body.set(m->mass, m->center, m->rotational_inertia);
 ///
 /// Orientation does not matter: a clockwise curve is treated as its counter-clockwise
 /// reversal, so a simple curve always gives positive mass and inertia. A self-intersecting
@@ -83,20 +54,13 @@ result<mass_data<T>> mass_data_from(const local_moments<C, 2>& local, const C& d
 ///
 /// Status: no_points when empty; non_finite_input when a coordinate or the density is NaN or
 /// infinite, or a result overflows T; zero_area when there is no area to divide by (see
-/// status::zero_area). Floating point: central moments are formed about a reference point near
-/// the curve, so far-translated curves keep their precision.
-template <class Scheme, class Points, class = detail::enable_if_range<Points>>
-auto mass_properties(const Points& points, const detail::coordinate_t<Points>& density = 1) {
-    const auto local = detail::evaluate_local<Scheme, 2>(points);
-    using T = detail::coordinate_t<Points>;
+/// status::zero_area); no_table for a custom_scheme without tables of degree 2. Floating point:
+/// central moments are formed about a reference point near the curve, so far-translated curves
+/// keep their precision. No heap allocation for floating-point T.
+template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
+auto mass_properties(const Scheme& scheme, const Points& points, const T& density = T(1)) {
     using C = typename detail::evaluator<T>::compute;
-    return detail::mass_data_from<T>(local, C(density));
-}
-
-/// The same for n points stored interleaved as x0, y0, x1, y1, ...
-template <class Scheme, class T>
-result<mass_data<T>> mass_properties(const T* xy, std::size_t n, const T& density = 1) {
-    return mass_properties<Scheme>(detail::interleaved_points<T>(xy, n), density);
+    return detail::planar_mass_result<mass_data<T>, T>(detail::local_moments_of<2>(scheme, points), C(density));
 }
 
 }  // namespace submoments

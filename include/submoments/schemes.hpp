@@ -1,12 +1,14 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// @file
-/// The built-in subdivision schemes, as tag types, each at its default tension.
+/// The built-in subdivision schemes, as values, each at its default tension.
 ///
-/// A tag names a scheme in the template arguments of the evaluators, e.g.
-/// `submoments::moments<submoments::chaikin, 2>(points)`. The tags are generated with their
-/// tables (tables/builtin.hpp lists them; `for_each_scheme(f)` visits them in order), and so are
-/// the tags of schemes of your own (`submoments-generate --name ...`, custom.hpp for run time).
-/// Every tag has
+/// A scheme is the first argument of every evaluator, e.g.
+/// `submoments::moments<2>(submoments::chaikin, points)`. The values and their types
+/// (`submoments::chaikin` of type `submoments::chaikin_scheme`) are generated with their tables
+/// (tables/builtin.hpp lists them; `for_each_scheme(f)` visits them in order), and so are those
+/// of schemes of your own (`submoments-generate --name ...`; custom.hpp solves one at run time,
+/// a custom_scheme passed the same way). Every generated scheme type has
 ///   - `name`: the command-line name, e.g. "cubic-bspline";
 ///   - `support`: m, the number of consecutive control points that determine one facet;
 ///   - `max_degree`: the largest moment degree p + q its double table holds (every tag: 3);

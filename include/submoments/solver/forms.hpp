@@ -464,7 +464,7 @@ struct invariance_system {
 /// below 2^62.
 inline std::optional<invariance_system> build_system(const std::vector<mpq_class>& mask, int degree,
                                                      std::string& error) {
-    error = mask_problem(mask);
+    error = submoments::detail::mask_problem(mask);
     if (!error.empty()) return std::nullopt;
     if (mask != trimmed_mask(mask)) {
         error = "the mask has zero weights at its ends; trim them first (trimmed_mask)";

@@ -77,7 +77,7 @@ struct solved_scheme {
 /// when the mask is malformed for the solver or a degree has no verified forms.
 inline std::optional<solved_scheme> solve_scheme_forms(const std::vector<mpq_class>& mask, int max_degree,
                                                        std::string& error) {
-    error = mask_problem(mask);
+    error = submoments::detail::mask_problem(mask);
     if (!error.empty()) return std::nullopt;
     if (max_degree < 0 || max_degree > 4) {
         error = "the degree must be 0 to 4, not " + std::to_string(max_degree);

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Uniform access to the point ranges the public functions accept.
 //
 // point_access<R> turns a range into (size, x(i), y(i)) with coordinate type `value_type`.
 // Supported here: contiguous ranges (anything with std::data and std::size) whose elements
 // are std::array<T, 2>, have data members x and y, or accessors x() and y(); and interleaved
-// pointers (xy, n).
+// points (interleaved(xy, n) of points.hpp).
 // eigen.hpp adds 2xN Eigen matrices by specialising point_access.
 
 #include <array>  // also declares std::data and std::size, without <iterator>'s streams
@@ -161,21 +162,27 @@ struct coordinate_of_range<R, std::enable_if_t<is_curve_range<R>>> {
 template <class R>
 using coordinate_t = typename coordinate_of_range<R>::type;
 
-/// Whether a single argument is taken as a point range by the public functions: anything but a
-/// pointer or a number, so that (xy, n) always selects the interleaved overload (an int n
-/// included) while an unsupported range still reaches the static_assert below.
-template <class R>
-inline constexpr bool is_range_argument = !std::is_pointer_v<R> && !std::is_arithmetic_v<R>;
-
-template <class R>
-using enable_if_range = std::enable_if_t<is_range_argument<R>>;
-
 template <class R>
 constexpr void check_point_range() {
     static_assert(is_point_range<R> || is_curve_range<R>,
                   "submoments: points must be a contiguous range of std::array<T, 2> or of a struct "
-                  "with members x and y, an interleaved (const T* xy, std::size_t n), or (with "
+                  "with members x and y, submoments::interleaved(xy, n), or (with "
                   "<submoments/eigen.hpp>) a 2xN Eigen matrix; or a contiguous range of such curves");
+}
+
+/// Writes (x, y) into a point element of any of the accepted kinds.
+template <class E, class T>
+void set_point(E& e, const T& x, const T& y) {
+    if constexpr (is_std_array2<E>::value) {
+        e[0] = x;
+        e[1] = y;
+    } else if constexpr (has_xy<E>::value) {
+        e.x = x;
+        e.y = y;
+    } else {
+        e.x() = x;
+        e.y() = y;
+    }
 }
 
 }  // namespace submoments::detail
