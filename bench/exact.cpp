@@ -37,7 +37,7 @@ void register_degree() {
             [n](benchmark::State& state) {
                 const auto& points = rational_curve(n);
                 for (auto _ : state) {
-                    auto r = submoments::moments<Scheme, D>(points);
+                    auto r = submoments::moments<D>(Scheme{}, points);
                     benchmark::DoNotOptimize(r);
                 }
             });

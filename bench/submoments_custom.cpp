@@ -29,18 +29,18 @@ void register_type() {
     submoments::for_each_scheme([](auto tag) {
         using Scheme = decltype(tag);
         // Solved once, on first use (registration runs before main; keep it cheap).
-        auto scheme = std::make_shared<submoments::custom_scheme>();
+        auto scheme = std::make_shared<submoments::result<submoments::custom_scheme>>();
         for (std::size_t n : curve_sizes) {
             add(bench_name("custom_mass_properties", "scheme", Scheme::name.data(), "T", type_name<T>(), "n", n), n,
                 [n, scheme](benchmark::State& state) {
                     if (!*scheme) *scheme = submoments::solve_scheme(mask_of<Scheme>(), 2, std::string(Scheme::name));
                     if (!*scheme) {
-                        state.SkipWithError(scheme->error().c_str());
+                        state.SkipWithError(std::string(scheme->message()).c_str());
                         return;
                     }
                     const auto& points = smooth_curve<T>(n);
                     for (auto _ : state) {
-                        auto r = submoments::mass_properties(*scheme, points);
+                        auto r = submoments::mass_properties(**scheme, points);
                         benchmark::DoNotOptimize(r);
                     }
                 });

@@ -21,7 +21,7 @@ void register_scheme() {
                 std::vector<submoments::point_gradient<double, 2>> out(points.size());
                 std::vector<double> scratch;
                 for (auto _ : state) {
-                    auto s = submoments::moment_gradient<Scheme, 2>(points, out.data(), scratch);
+                    auto s = submoments::moment_gradient<2>(Scheme{}, points, out.data(), scratch);
                     benchmark::DoNotOptimize(s);
                     benchmark::DoNotOptimize(out.data());
                 }

@@ -18,10 +18,10 @@ void register_scheme() {
             [n](benchmark::State& state) {
                 const auto& points = smooth_curve<T>(n);
                 for (auto _ : state) {
-                    auto r = submoments::mass_properties<Scheme>(points);
+                    auto r = submoments::mass_properties(Scheme{}, points);
                     benchmark::DoNotOptimize(r);
                 }
-                const auto r = submoments::mass_properties<Scheme>(points);
+                const auto r = submoments::mass_properties(Scheme{}, points);
                 if (!r) {
                     state.SkipWithError(submoments::describe(r.status()));
                     return;

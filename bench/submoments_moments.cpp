@@ -17,7 +17,7 @@ void register_degree() {
             [n](benchmark::State& state) {
                 const auto& points = smooth_curve<T>(n);
                 for (auto _ : state) {
-                    auto r = submoments::moments<Scheme, D>(points);
+                    auto r = submoments::moments<D>(Scheme{}, points);
                     benchmark::DoNotOptimize(r);
                 }
                 state.counters["m"] = Scheme::support;  // for the ratios script's list of schemes

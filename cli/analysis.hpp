@@ -127,7 +127,7 @@ scheme_report filled(scheme_report r, const Raw& raw, const Central& central) {
     r.area = make_quantity((*raw)(0, 0));
     r.has_centroid = static_cast<bool>(central);
     if (r.has_centroid)
-        r.centroid = {make_quantity(central->centroid[0]), make_quantity(central->centroid[1])};
+        r.centroid = {make_quantity(central->center[0]), make_quantity(central->center[1])};
     for (int d = 2; d <= D; ++d)
         for (int q = 0; q <= d; ++q)
             r.central.push_back({moment_name("mu", d - q, q),
@@ -184,10 +184,10 @@ template <class Scheme, int D, class T>
 scheme_report analyse_at(const curve_list<T>& curves, const extent<T>* extrude) {
     scheme_report r = filled<D>(labels<T>(std::string(Scheme::name), std::string(Scheme::tension),
                                           Scheme::support, curves),
-                                submoments::moments<Scheme, D>(curves),
-                                submoments::central_moments<Scheme, central_degree(D)>(curves));
-    if constexpr (D >= 3) add_shape(r, submoments::shape_moments<Scheme>(curves));
-    if (extrude) add_extrusion(r, submoments::extruded_mass_properties<Scheme>(curves, extrude->z0, extrude->z1));
+                                submoments::moments<D>(Scheme{}, curves),
+                                submoments::central_moments<central_degree(D)>(Scheme{}, curves));
+    if constexpr (D >= 3) add_shape(r, submoments::shape_moments(Scheme{}, curves));
+    if (extrude) add_extrusion(r, submoments::extruded_mass_properties(Scheme{}, curves, extrude->z0, extrude->z1));
     return r;
 }
 

@@ -129,15 +129,15 @@ submoments::keep keep_set(const edit_options& o) {
 // overflow).
 template <class Scheme>
 std::optional<edit_quantities> quantities_of(const std::vector<point>& points) {
-    const auto c = submoments::central_moments<Scheme, 2>(points);
+    const auto c = submoments::central_moments<2>(Scheme{}, points);
     if (!c) return std::nullopt;
     edit_quantities q;
     q.area = c->area;
-    q.centroid = c->centroid;
+    q.centroid = c->center;
     q.mu20 = (*c)(2, 0);
     q.mu11 = (*c)(1, 1);
     q.mu02 = (*c)(0, 2);
-    if (const auto m = submoments::mass_properties<Scheme>(points)) {
+    if (const auto m = submoments::mass_properties(Scheme{}, points)) {
         q.mass = m->mass;
         q.principal_angle = m->principal_angle;
         q.principal_moments = m->principal_moments;
@@ -162,7 +162,7 @@ edit_result edit_with(const edit_options& o, const std::vector<point>& reference
         edited[d.index] = {to_double(d.x), to_double(d.y)};
         options.pinned.push_back(d.index);
     }
-    const auto restored = submoments::preserve_moments<Scheme>(reference, edited, keep_set(o), options);
+    const auto restored = submoments::preserve_moments(Scheme{}, reference, edited, keep_set(o), options);
     const std::string under = " under " + std::string(Scheme::name);
     if (!restored) {
         switch (restored.status()) {
@@ -178,7 +178,7 @@ edit_result edit_with(const edit_options& o, const std::vector<point>& reference
                       " by small moves of the free control points; try a shorter drag";
             break;
         default:
-            r.error = std::string("edit: ") + submoments::describe(restored.status());
+            r.error = "edit: " + std::string(restored.message());
         }
         return r;
     }
@@ -191,7 +191,7 @@ edit_result edit_with(const edit_options& o, const std::vector<point>& reference
         return r;
     }
     if (draw) {
-        const auto step = [](const std::vector<point>& points) { return submoments::subdivide<Scheme>(points); };
+        const auto step = [](const std::vector<point>& points) { return submoments::subdivide(Scheme{}, points); };
         r.before_limit = svg_basics::limit_curve(reference, step);
         r.after_limit = svg_basics::limit_curve(r.points, step);
     }

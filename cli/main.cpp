@@ -232,12 +232,14 @@ bool solve(const options& o, run_time_scheme& s, std::string& error) {
     const int degree = std::max({o.degree, 1, o.svg.empty() ? 0 : 2});  // the centroid; the axes
     if (o.tension_given) {
         s.tension = o.tension_value.get_str();
-        s.scheme = submoments::solve_scheme(submoments::family_mask(o.scheme, o.tension_value), degree, o.scheme);
-        if (!s.scheme) error = "--tension " + o.tension + " for " + o.scheme + ": " + s.scheme.error();
+        auto solved = submoments::solve_scheme(submoments::family_mask(o.scheme, o.tension_value), degree, o.scheme);
+        if (!solved) error = "--tension " + o.tension + " for " + o.scheme + ": " + std::string(solved.message());
+        s.scheme = *std::move(solved);
     } else {
         for (const auto& a : o.mask_value) s.mask.push_back(a.get_str());
-        s.scheme = submoments::solve_scheme(o.mask_value, degree, o.name);
-        if (!s.scheme) error = "--mask " + o.mask + ": " + s.scheme.error();
+        auto solved = submoments::solve_scheme(o.mask_value, degree, o.name);
+        if (!solved) error = "--mask " + o.mask + ": " + std::string(solved.message());
+        s.scheme = *std::move(solved);
     }
     return error.empty();
 }

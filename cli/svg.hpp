@@ -41,9 +41,9 @@ curve_list<double> limit_curves(const curve_list<double>& control, Step step) {
 /// axes are drawn in double also in exact mode: a picture needs no more.
 template <class Scheme>
 panel make_panel(const scheme_report& report, const curve_list<double>& control) {
-    const auto step = [](const auto& points) { return submoments::subdivide<Scheme>(points); };
+    const auto step = [](const auto& points) { return submoments::subdivide(Scheme{}, points); };
     panel pn{&report, control, limit_curves(control, step), std::nullopt};
-    if (const auto mass = submoments::mass_properties<Scheme>(control)) pn.mass = *mass;
+    if (const auto mass = submoments::mass_properties(Scheme{}, control)) pn.mass = *mass;
     return pn;
 }
 

@@ -15,12 +15,12 @@ namespace {
 
 void evaluate(const trace_request& request, const std::vector<std::array<mpq_class, 2>>& exact_points,
               const std::vector<std::array<double, 2>>& double_points, traced_tension& t) {
-    const submoments::custom_scheme s =
-        submoments::solve_scheme(submoments::family_mask(request.family, t.tension), 1, request.family);
-    if (!s) {
-        t.no_scheme = s.error();
+    const auto solved = submoments::solve_scheme(submoments::family_mask(request.family, t.tension), 1, request.family);
+    if (!solved) {
+        t.no_scheme = std::string(solved.message());
         return;
     }
+    const submoments::custom_scheme& s = *solved;
     if (request.exact && t.exhibit) {
         // Exact arithmetic cannot overflow, and the points are not empty.
         const auto area = submoments::area(s, exact_points);

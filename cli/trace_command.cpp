@@ -87,11 +87,11 @@ int trace_command(int argc, char** argv) {
     if (o.symbolic) {
         const auto f = submoments::moments_in_tension(o.family, input.points, 1);
         if (!f) {
-            complain("trace --symbolic: " + f.error);
+            complain("trace --symbolic: " + std::string(f.message()));
             return exit_bad_input;
         }
         const std::size_t n = input.points.size();
-        return print_output(o.json ? symbolic_json(o, n, f) : symbolic_text(o, n, f));
+        return print_output(o.json ? symbolic_json(o, n, *f) : symbolic_text(o, n, *f));
     }
 
     // The samples are evaluated in double, also in exact mode.

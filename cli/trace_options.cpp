@@ -1,6 +1,7 @@
 #include "trace_options.hpp"
 
 #include "arguments.hpp"
+#include "family_figures.hpp"
 #include "option_values.hpp"
 #include "points.hpp"
 #include "usage_text.hpp"
@@ -13,9 +14,9 @@ namespace submoments_cli {
 namespace {
 
 // The family's tables hold exact rationals, so parse_rational cannot fail on them.
-mpq_class rational(std::string_view text) { return submoments::parse_rational(text).value_or(0); }
+mpq_class rational(std::string_view text) { return *submoments::parse_rational(text); }
 
-tension_range range_of(const submoments::tension_interval& i) {
+tension_range range_of(const tension_interval& i) {
     return {rational(i.low), rational(i.high), i.low_included, i.high_included};
 }
 
@@ -114,7 +115,7 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
                 "--exhibits, --samples, --svg";
         return false;
     }
-    const submoments::scheme_family& f = *submoments::find_family(o.family);
+    const family_figure& f = *figure_of(o.family);
     if (!range_given) o.range = range_of(f.traced);
     o.range.low_included = o.range.high_included = false;
     if (!valid_given) o.valid = range_of(f.valid);
@@ -130,10 +131,11 @@ bool parse_trace_options(int argc, char** argv, trace_options& o, std::string& e
 
 std::string trace_usage() {
     std::string defaults;
-    for (const auto& f : submoments::scheme_families()) {
+    for (const auto& family : submoments::scheme_families()) {
+        const family_figure& f = *figure_of(family.name);
         std::string exhibits;
         for (std::string_view w : f.exhibits) exhibits += (exhibits.empty() ? "" : ",") + std::string(w);
-        defaults += option_help(std::string(f.name), "--range " + std::string(f.traced.low) + "," +
+        defaults += option_help(std::string(f.family), "--range " + std::string(f.traced.low) + "," +
                                                          std::string(f.traced.high) + ", valid " +
                                                          range_of(f.valid).text() + ", --exhibits " + exhibits);
     }

@@ -63,8 +63,10 @@ std::vector<std::array<T, 2>> transformed(const Points& points, const affine_map
 
 /// The curve moved so that its region's centroid is `target` (exactly, with mpq_class). Status
 /// as centroid(): no_points, non_finite_input (also when a moved point overflows), zero_area.
-template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto translated_to_centroid(const Scheme& scheme, const Points& points, const std::array<T, 2>& target) {
+template <class Scheme, class Points>
+auto translated_to_centroid(const Scheme& scheme, const Points& points,
+                            const std::array<detail::coordinate_t<Points>, 2>& target) {
+    using T = detail::coordinate_t<Points>;
     using R = result<std::vector<std::array<T, 2>>>;
     const auto c = centroid(scheme, points);
     if (!c) return R(c.status());
@@ -80,8 +82,9 @@ auto translated_to_centroid(const Scheme& scheme, const Points& points, const st
 /// Status: as centroid(), and unreachable when target_area has the other sign than the area
 /// (an affine map of positive determinant keeps the orientation), or is zero; non_finite_input
 /// also when a scaled point overflows.
-template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto scaled_to_area(const Scheme& scheme, const Points& points, const T& target_area) {
+template <class Scheme, class Points>
+auto scaled_to_area(const Scheme& scheme, const Points& points, const detail::coordinate_t<Points>& target_area) {
+    using T = detail::coordinate_t<Points>;
     using R = result<std::vector<std::array<T, 2>>>;
     const auto m = central_moments<1>(scheme, points);  // area and centroid in one evaluation
     if (!m) return R(m.status());
@@ -102,8 +105,10 @@ auto scaled_to_area(const Scheme& scheme, const Points& points, const T& target_
 /// target is not positive definite or the curve's own second moments are not (a clockwise or
 /// degenerate curve; reverse a clockwise one first); non_finite_input also when a mapped point
 /// overflows.
-template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto shaped_to_second_moments(const Scheme& scheme, const Points& points, const std::array<T, 3>& target) {
+template <class Scheme, class Points>
+auto shaped_to_second_moments(const Scheme& scheme, const Points& points,
+                              const std::array<detail::coordinate_t<Points>, 3>& target) {
+    using T = detail::coordinate_t<Points>;
     static_assert(std::is_floating_point_v<T>, "submoments: shaped_to_second_moments takes float or double points");
     using R = result<std::vector<std::array<T, 2>>>;
     const auto m = central_moments<2>(scheme, points);

@@ -55,9 +55,10 @@ private:
 /// (a coordinate, density, z0 or z1 not finite, or a value that overflows T), empty_extent
 /// (z1 <= z0), zero_area, no_table. mpq_class: exact but for principal_moments and
 /// principal_axes of the xy block, computed in double (exact when inertia[0][1] is 0).
-template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto extruded_mass_properties(const Scheme& scheme, const Points& points, const T& z0, const T& z1,
-                              const T& density = T(1)) {
+template <class Scheme, class Points>
+auto extruded_mass_properties(const Scheme& scheme, const Points& points, const detail::coordinate_t<Points>& z0,
+                              const detail::coordinate_t<Points>& z1, const detail::coordinate_t<Points>& density = 1) {
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::prism_mass_result<solid_mass_data<T>, T>(detail::local_moments_of<2>(scheme, points), C(z0),
                                                              C(z1), C(density));
@@ -66,8 +67,10 @@ auto extruded_mass_properties(const Scheme& scheme, const Points& points, const 
 /// The moments of the prism region x [z0, z1] at unit density (the region's moments<D> times
 /// ∫ z^r dz): `(*m)(p, q, r)` for p + q <= D. Status as for moments(), and non_finite_input for
 /// z0 or z1 not finite, empty_extent for z1 <= z0.
-template <int D, class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto extruded_moments(const Scheme& scheme, const Points& points, const T& z0, const T& z1) {
+template <int D, class Scheme, class Points>
+auto extruded_moments(const Scheme& scheme, const Points& points, const detail::coordinate_t<Points>& z0,
+                      const detail::coordinate_t<Points>& z1) {
+    using T = detail::coordinate_t<Points>;
     using R = result<prism_moment_set<T, D>>;
     const status extent = detail::check_extent<T>(z0, z1, T(1));
     if (extent != status::ok) return R(extent);

@@ -19,6 +19,7 @@
 
 #include "detail/gradients/curve_gradients.hpp"
 #include "detail/numeric/moment_index.hpp"
+#include "detail/schemes/scheme_moments.hpp"
 #include "points.hpp"
 #include "schemes.hpp"
 #include "status.hpp"

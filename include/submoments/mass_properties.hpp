@@ -57,8 +57,9 @@ struct mass_data {
 /// status::zero_area); no_table for a custom_scheme without tables of degree 2. Floating point:
 /// central moments are formed about a reference point near the curve, so far-translated curves
 /// keep their precision. No heap allocation for floating-point T.
-template <class Scheme, class Points, class T = detail::coordinate_t<Points>>
-auto mass_properties(const Scheme& scheme, const Points& points, const T& density = T(1)) {
+template <class Scheme, class Points>
+auto mass_properties(const Scheme& scheme, const Points& points, const detail::coordinate_t<Points>& density = 1) {
+    using T = detail::coordinate_t<Points>;
     using C = typename detail::evaluator<T>::compute;
     return detail::planar_mass_result<mass_data<T>, T>(detail::local_moments_of<2>(scheme, points), C(density));
 }

@@ -51,7 +51,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
     constexpr int D = Scheme::max_degree;
     switch (call) {
         case 0: {
-            const auto m = submoments::moments<Scheme, D>(p);
+            const auto m = submoments::moments<D>(Scheme{}, p);
             if (m)
                 for (int d = 0; d <= D; ++d)
                     for (int q = 0; q <= d; ++q) require(finite((*m)(d - q, q)));
@@ -62,7 +62,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
                 if (moderate) {
                     std::vector<std::array<mpq_class, 2>> exact;
                     for (const auto& v : p) exact.push_back({mpq_class(static_cast<double>(v[0])), mpq_class(static_cast<double>(v[1]))});
-                    const auto a = submoments::area<Scheme>(exact);
+                    const auto a = submoments::area(Scheme{}, exact);
                     require(static_cast<bool>(a));
                     std::vector<std::array<double, 2>> q;
                     for (const auto& v : p) q.push_back({static_cast<double>(v[0]), static_cast<double>(v[1])});
@@ -72,7 +72,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
             break;
         }
         case 1: {
-            const auto r = submoments::mass_properties<Scheme>(p);
+            const auto r = submoments::mass_properties(Scheme{}, p);
             if (r) {
                 require(finite(r->mass) && r->mass >= 0 && finite(r->center[0]) && finite(r->center[1]));
                 require(finite(r->rotational_inertia) && finite(r->principal_angle));
@@ -81,13 +81,13 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
         }
         case 2: {
             if constexpr (D >= 3) {
-                const auto s = submoments::shape_moments<Scheme>(p);
+                const auto s = submoments::shape_moments(Scheme{}, p);
                 if (s) {
                     require(finite(s->m00) && s->m00 >= 0);
                     for (const auto& h : s->hu) require(finite(h));
                 }
             }
-            const auto e = submoments::extruded_mass_properties<Scheme>(p, T(-1), T(2));
+            const auto e = submoments::extruded_mass_properties(Scheme{}, p, T(-1), T(2));
             if (e) {
                 require(finite(e->mass) && e->mass >= 0);
                 for (const auto& row : e->inertia)
@@ -96,10 +96,10 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
             break;
         }
         case 3: {
-            const auto g = submoments::moment_gradient<Scheme, 2>(p);
+            const auto g = submoments::moment_gradient<2>(Scheme{}, p);
             if (g) {
-                require(g.size() == p.size());
-                for (const auto& k : g)
+                require(g->size() == p.size());
+                for (const auto& k : *g)
                     for (int mu = 0; mu < 6; ++mu) require(finite(k.dx[mu]) && finite(k.dy[mu]));
             }
             break;
@@ -110,9 +110,9 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
                 require(r->size() == p.size());
                 for (const auto& v : *r) require(finite(v[0]) && finite(v[1]));
             };
-            require_finite_points(submoments::translated_to_centroid<Scheme>(p, {T(1), T(-2)}));
-            require_finite_points(submoments::scaled_to_area<Scheme>(p, T(2)));
-            require_finite_points(submoments::shaped_to_second_moments<Scheme>(p, {T(2), T(0.5), T(1)}));
+            require_finite_points(submoments::translated_to_centroid(Scheme{}, p, {T(1), T(-2)}));
+            require_finite_points(submoments::scaled_to_area(Scheme{}, p, T(2)));
+            require_finite_points(submoments::shaped_to_second_moments(Scheme{}, p, {T(2), T(0.5), T(1)}));
             break;
         }
         default: {
@@ -122,7 +122,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
             submoments::preserve_options o;
             o.pinned = {0};
             o.max_iterations = 8;
-            const auto r = submoments::preserve_moments<Scheme>(p, edited, submoments::keep::area | submoments::keep::centroid, o);
+            const auto r = submoments::preserve_moments(Scheme{}, p, edited, submoments::keep::area | submoments::keep::centroid, o);
             if (r) {
                 require(r->size() == p.size());
                 for (const auto& v : *r) require(finite(v[0]) && finite(v[1]));
@@ -131,7 +131,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
         }
     }
     // Subdivision of a small curve: finite in, no crash out.
-    if (p.size() <= 16) (void)submoments::subdivide<Scheme>(p);
+    if (p.size() <= 16) (void)submoments::subdivide(Scheme{}, p);
 }
 
 template <class T>

@@ -76,11 +76,12 @@ TEST_CASE("custom: the unit-square areas of the four families as functions of th
             const auto s = sm::solve_scheme(sm::family_mask(name, w), 0, name);
             if (!s) {
                 // The algebra may have no forms at some tension; then the solver must say so.
-                INFO(s.error());
-                CHECK(s.error().find("nullspace") != std::string::npos);
+                INFO(s.message());
+                CHECK(s.status() == sm::status::no_scheme);
+                CHECK(std::string(s.message()).find("nullspace") != std::string::npos);
                 continue;
             }
-            CHECK(exact_area(s, unit_square) == square_area(name, w));
+            CHECK(exact_area(*s, unit_square) == square_area(name, w));
         }
     }
 }
@@ -90,27 +91,32 @@ TEST_CASE("custom: special tensions give the schemes they are known to be") {
     const auto p = test::random_rational_polygon(rng, 9);
     // dual three-point at 0: Chaikin; dual C2 four-point at 0: Chaikin; four-point at 0: linear;
     // six-point at 0: the four-point scheme at 1/16.
-    const auto chaikin_a = sm::solve_scheme(sm::family_mask("dual-three-point", 0), 3);
-    const auto chaikin_b = sm::solve_scheme(sm::family_mask("dual-c2-four-point", 0), 3);
-    const auto linear = sm::solve_scheme(sm::family_mask("four-point", 0), 3);
-    const auto four_point = sm::solve_scheme(sm::family_mask("six-point", 0), 3);
-    REQUIRE(chaikin_a);
-    REQUIRE(chaikin_b);
-    REQUIRE(linear);
-    REQUIRE(four_point);
+    const auto chaikin_a_solved = sm::solve_scheme(sm::family_mask("dual-three-point", 0), 3);
+    const auto chaikin_b_solved = sm::solve_scheme(sm::family_mask("dual-c2-four-point", 0), 3);
+    const auto linear_solved = sm::solve_scheme(sm::family_mask("four-point", 0), 3);
+    const auto four_point_solved = sm::solve_scheme(sm::family_mask("six-point", 0), 3);
+    REQUIRE(chaikin_a_solved);
+    const sm::custom_scheme& chaikin_a = *chaikin_a_solved;
+    REQUIRE(chaikin_b_solved);
+    const sm::custom_scheme& chaikin_b = *chaikin_b_solved;
+    REQUIRE(linear_solved);
+    const sm::custom_scheme& linear = *linear_solved;
+    REQUIRE(four_point_solved);
+    const sm::custom_scheme& four_point = *four_point_solved;
     CHECK(chaikin_a.support() == 3);
     CHECK(linear.support() == 2);
     CHECK(four_point.support() == 6);
     CHECK(chaikin_a.bspline_order() == 3);
-    require_same_moments<3>(sm::moments<3>(chaikin_a, p), sm::moments<sm::chaikin, 3>(p));
-    require_same_moments<3>(sm::moments<3>(chaikin_b, p), sm::moments<sm::chaikin, 3>(p));
-    require_same_moments<3>(sm::moments<3>(linear, p), sm::moments<sm::linear, 3>(p));
-    require_same_moments<3>(sm::moments<3>(four_point, p), sm::moments<sm::four_point, 3>(p));
+    require_same_moments<3>(sm::moments<3>(chaikin_a, p), sm::moments<3>(sm::chaikin, p));
+    require_same_moments<3>(sm::moments<3>(chaikin_b, p), sm::moments<3>(sm::chaikin, p));
+    require_same_moments<3>(sm::moments<3>(linear, p), sm::moments<3>(sm::linear, p));
+    require_same_moments<3>(sm::moments<3>(four_point, p), sm::moments<3>(sm::four_point, p));
 }
 
 TEST_CASE("custom: the dual three-point scheme at -1/48 is the quartic B-spline (its segments integrated)") {
-    const auto quartic = sm::solve_scheme(sm::family_mask("dual-three-point", frac(-1, 48)), 3);
-    REQUIRE(quartic);
+    const auto quartic_solved = sm::solve_scheme(sm::family_mask("dual-three-point", frac(-1, 48)), 3);
+    REQUIRE(quartic_solved);
+    const sm::custom_scheme& quartic = *quartic_solved;
     CHECK(quartic.bspline_order() == 5);
     std::mt19937_64 rng(48);
     for (std::size_t n : {1, 2, 5, 6, 11}) {
@@ -134,28 +140,29 @@ TEST_CASE("custom: run-time forms equal the built-in tables at the default tensi
             INFO(S::name);
             const auto family = sm::find_family(S::name);
             const std::vector<mpq_class> mask =
-                family ? sm::family_mask(S::name, *sm::parse_rational(S::tension)) : [] {
+                family ? *sm::family_mask(S::name, *sm::parse_rational(S::tension)) : [] {
                     std::vector<mpq_class> a;
                     for (int j = 0; j <= S::support; ++j) a.push_back(frac(S::mask_numerators[j], S::mask_denominator));
                     return a;
                 }();
-            const auto s = sm::solve_scheme(mask, 2, std::string(S::name));
-            REQUIRE(s);
+            const auto s_solved = sm::solve_scheme(mask, 2, std::string(S::name));
+            REQUIRE(s_solved);
+            const sm::custom_scheme& s = *s_solved;
             CHECK(s.support() == S::support);
             CHECK(s.bspline_order() == S::bspline_order);
             // The same table, term for term: the double coefficients and the exact numbers.
-            const auto& t = s.double_table();
+            const auto& t = s.tables().table;
             CHECK(t.area_terms == S::term_begin[1] - S::term_begin[0]);
-            const auto view = s.exact_form();
+            const auto view = s.tables().exact_form();
             for (std::size_t k = 0; k < S::term_begin[sm::detail::moment_count(2)]; ++k) {
                 for (int slot = 0; slot < 4; ++slot) REQUIRE(view.offsets(k)[slot] == S::term_offsets[k * S::term_width + slot]);
             }
             const auto p = test::random_rational_polygon(rng, 7);
-            require_same_moments<2>(sm::moments<2>(s, p), sm::moments<S, 2>(p));
+            require_same_moments<2>(sm::moments<2>(s, p), sm::moments<2>(S{}, p));
             // Double: the same kernels' arithmetic on the same coefficients.
             const auto curve = test::translated(test::random_star(rng, 300), 1e6, -3e5);
             const auto a = sm::moments<2>(s, curve);
-            const auto b = sm::moments<S, 2>(curve);
+            const auto b = sm::moments<2>(S{}, curve);
             REQUIRE(a);
             REQUIRE(b);
             // Relative to |A| R^(p+q), R the distance from the origin (about 1.04e6).
@@ -167,8 +174,9 @@ TEST_CASE("custom: run-time forms equal the built-in tables at the default tensi
 }
 
 TEST_CASE("custom: every evaluator takes a run-time scheme, in every coordinate type") {
-    const auto s = sm::solve_scheme(sm::family_mask("four-point", frac(1, 10)), 2, "four-point-1/10");
-    REQUIRE(s);
+    const auto s_solved = sm::solve_scheme(sm::family_mask("four-point", frac(1, 10)), 2, "four-point-1/10");
+    REQUIRE(s_solved);
+    const sm::custom_scheme& s = *s_solved;
     CHECK(s.name() == "four-point-1/10");
     const std::vector<qpoint> whale = {{0, 0}, {2, 0}, {2, 1}, {frac(1, 3), frac(1, 4)}, {0, 1}};
     const auto exact = sm::central_moments<2>(s, whale);
@@ -195,12 +203,12 @@ TEST_CASE("custom: every evaluator takes a run-time scheme, in every coordinate 
     CHECK(static_cast<double>(ml->mass) == Approx(area).epsilon(1e-15));
     CHECK(mf->mass == Approx(area).epsilon(1e-7));
     CHECK(mq->mass == exact->area);
-    CHECK(mq->center == exact->centroid);
+    CHECK(mq->center == exact->center);
     CHECK(mq->mu20 == (*exact)(2, 0));
     const auto c = sm::centroid(s, d);
     REQUIRE(c);
-    CHECK((*c)[0] == Approx(exact->centroid[0].get_d()).epsilon(1e-15));
-    CHECK((*c)[1] == Approx(exact->centroid[1].get_d()).epsilon(1e-15));
+    CHECK((*c)[0] == Approx(exact->center[0].get_d()).epsilon(1e-15));
+    CHECK((*c)[1] == Approx(exact->center[1].get_d()).epsilon(1e-15));
     // Subdivision keeps every moment, exactly.
     const auto finer = sm::subdivide(s, whale);
     REQUIRE(finer.size() == 2 * whale.size());
@@ -210,11 +218,12 @@ TEST_CASE("custom: every evaluator takes a run-time scheme, in every coordinate 
 TEST_CASE("custom: shape_moments and extruded_mass_properties take a run-time scheme") {
     // The four-point scheme at its default tension 1/16, solved through degree 3: the same
     // values as the tag, exactly.
-    const auto s = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 3);
-    REQUIRE(s);
+    const auto s_solved = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 3);
+    REQUIRE(s_solved);
+    const sm::custom_scheme& s = *s_solved;
     const std::vector<qpoint> whale = {{0, 0}, {2, 0}, {2, 1}, {frac(1, 3), frac(1, 4)}, {0, 1}};
     const auto a = sm::shape_moments(s, test::reversed(whale));
-    const auto b = sm::shape_moments<sm::four_point>(test::reversed(whale));
+    const auto b = sm::shape_moments(sm::four_point, test::reversed(whale));
     REQUIRE(a);
     REQUIRE(b);
     CHECK(a->m00 > 0);
@@ -224,13 +233,19 @@ TEST_CASE("custom: shape_moments and extruded_mass_properties take a run-time sc
     CHECK(a->nu30 == b->nu30);
     CHECK(a->hu == b->hu);
     const auto e = sm::extruded_mass_properties(s, whale, frac(-1, 2), 1, 3);
-    const auto f = sm::extruded_mass_properties<sm::four_point>(whale, frac(-1, 2), 1, 3);
+    const auto f = sm::extruded_mass_properties(sm::four_point, whale, frac(-1, 2), 1, 3);
     REQUIRE(e);
     REQUIRE(f);
     CHECK(e->mass == f->mass);
     CHECK(e->center == f->center);
     CHECK(e->inertia == f->inertia);
-    CHECK(e->raw_moments == f->raw_moments);
+    const auto em = sm::extruded_moments<2>(s, whale, frac(-1, 2), 1);
+    const auto fm = sm::extruded_moments<2>(sm::four_point, whale, frac(-1, 2), 1);
+    REQUIRE(em);
+    REQUIRE(fm);
+    for (int d = 0; d <= 2; ++d)
+        for (int q = 0; q <= d; ++q)
+            for (int r = 0; r <= 2; ++r) CHECK((*em)(d - q, q, r) == (*fm)(d - q, q, r));
     std::vector<std::array<double, 2>> d;
     for (const auto& v : whale) d.push_back({v[0].get_d(), v[1].get_d()});
     const auto ed = sm::extruded_mass_properties(s, d, -0.5, 1.0, 3.0);
@@ -240,8 +255,9 @@ TEST_CASE("custom: shape_moments and extruded_mass_properties take a run-time sc
     CHECK(ed->principal_moments[0] == Approx(f->principal_moments[0].get_d()).epsilon(1e-14));
     CHECK(sd->hu[0] == Approx(b->hu[0].get_d()).epsilon(1e-14));
     // Solved to degree 2: extrusion works, shape descriptors report the missing degree.
-    const auto low = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 2);
-    REQUIRE(low);
+    const auto low_solved = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 2);
+    REQUIRE(low_solved);
+    const sm::custom_scheme& low = *low_solved;
     CHECK(sm::shape_moments(low, d).status() == sm::status::no_table);
     CHECK(sm::extruded_mass_properties(low, d, 0.0, 1.0));
     CHECK(sm::shape_moments(sm::custom_scheme{}, d).status() == sm::status::no_table);
@@ -252,28 +268,36 @@ TEST_CASE("custom: bad masks and missing degrees are reported, never thrown") {
     const auto check_error = [](const std::vector<mpq_class>& mask, int degree, const char* phrase) {
         const auto s = sm::solve_scheme(mask, degree);
         CHECK_FALSE(s);
-        INFO(s.error());
-        CHECK(s.error().find(phrase) != std::string::npos);
-        CHECK(s.max_degree() == -1);
-        // Every evaluator answers no_table.
+        CHECK(s.status() == sm::status::no_scheme);
+        INFO(s.message());
+        CHECK(std::string(s.message()).find(phrase) != std::string::npos);
+        CHECK(s->max_degree() == -1);
+        // Every evaluator answers no_table for the scheme a failed result holds.
         const std::vector<std::array<double, 2>> p = {{0, 0}, {1, 0}, {0, 1}};
-        CHECK(sm::area(s, p).status() == sm::status::no_table);
-        CHECK(sm::mass_properties(s, p).status() == sm::status::no_table);
-        CHECK(sm::subdivide(s, p).empty());
+        CHECK(sm::area(*s, p).status() == sm::status::no_table);
+        CHECK(sm::mass_properties(*s, p).status() == sm::status::no_table);
+        CHECK(sm::subdivide(*s, p).empty());
     };
     check_error({}, 2, "empty");
     check_error({frac(1, 2), 1}, 2, "fewer than 3");
     check_error({frac(1, 4), frac(3, 4), frac(3, 4), frac(1, 8)}, 2, "sum to");
     check_error({frac(1, 8), frac(3, 4), frac(7, 8), frac(1, 4)}, 2, "not symmetric");
     check_error({1, 0, 0, 1}, 1, "nullspace");
-    check_error(sm::family_mask("four-point", frac(1, 16)), 4, "degree must be 0 to 3");
-    CHECK(sm::family_mask("no-such-family", 0).empty());
-    CHECK_FALSE(sm::custom_scheme{});
+    check_error(*sm::family_mask("four-point", frac(1, 16)), 4, "degree must be 0 to 3");
+    const auto unknown = sm::family_mask("no-such-family", 0);
+    CHECK(unknown.status() == sm::status::no_scheme);
+    CHECK(std::string(unknown.message()).find("no-such-family") != std::string::npos);
+    // A failed family passes its failure on to solve_scheme.
+    const auto unsolved = sm::solve_scheme(unknown, 2);
+    CHECK(unsolved.status() == sm::status::no_scheme);
+    CHECK(unsolved.message() == unknown.message());
+    CHECK(sm::custom_scheme{}.max_degree() == -1);
     CHECK(sm::describe(sm::status::no_table) != std::string("unknown status"));
 
     // Solved to degree 1: degree 2 calls report no_table, degree 1 calls work.
-    const auto low = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 1);
-    REQUIRE(low);
+    const auto low_solved = sm::solve_scheme(sm::family_mask("four-point", frac(1, 16)), 1);
+    REQUIRE(low_solved);
+    const sm::custom_scheme& low = *low_solved;
     const std::vector<std::array<double, 2>> p = {{0, 0}, {1, 0}, {0, 1}};
     CHECK(sm::centroid(low, p));
     CHECK(sm::mass_properties(low, p).status() == sm::status::no_table);
@@ -281,8 +305,9 @@ TEST_CASE("custom: bad masks and missing degrees are reported, never thrown") {
 }
 
 TEST_CASE("custom: float and double evaluation allocates nothing") {
-    const auto s = sm::solve_scheme(sm::family_mask("dual-c2-four-point", frac(1, 100)), 2);
-    REQUIRE(s);
+    const auto s_solved = sm::solve_scheme(sm::family_mask("dual-c2-four-point", frac(1, 100)), 2);
+    REQUIRE(s_solved);
+    const sm::custom_scheme& s = *s_solved;
     const std::size_t allocations = test::allocations_while([&](const auto& p, const auto& q) {
         CHECK(sm::moments<2>(s, p));
         CHECK(sm::mass_properties(s, p));
@@ -299,7 +324,7 @@ TEST_CASE("custom: solving times (printed)") {
         const auto s = sm::solve_scheme(sm::family_mask(family.name, *sm::parse_rational(family.tension)), 2);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         REQUIRE(s);
-        WARN(std::string(family.name) << " (m = " << s.support() << "), degrees 0 - 2: " << seconds * 1e3 << " ms");
+        WARN(std::string(family.name) << " (m = " << s->support() << "), degrees 0 - 2: " << seconds * 1e3 << " ms");
     }
 }
 
@@ -337,10 +362,12 @@ std::vector<mpq_class> ternary_bspline(int order) {
 
 TEST_CASE("custom: ternary B-splines have the binary B-splines' limit curves (and their segments)") {
     std::mt19937_64 rng(3);
-    const auto quadratic = sm::solve_scheme(ternary_bspline(3), 3, "ternary-quadratic");
-    const auto cubic = sm::solve_scheme(ternary_bspline(4), 3, "ternary-cubic");
-    REQUIRE(quadratic);
-    REQUIRE(cubic);
+    const auto quadratic_solved = sm::solve_scheme(ternary_bspline(3), 3, "ternary-quadratic");
+    const auto cubic_solved = sm::solve_scheme(ternary_bspline(4), 3, "ternary-cubic");
+    REQUIRE(quadratic_solved);
+    REQUIRE(cubic_solved);
+    const sm::custom_scheme& quadratic = *quadratic_solved;
+    const sm::custom_scheme& cubic = *cubic_solved;
     CHECK(quadratic.arity() == 3);
     CHECK(quadratic.support() == 3);
     CHECK(quadratic.bspline_order() == 3);
@@ -348,8 +375,8 @@ TEST_CASE("custom: ternary B-splines have the binary B-splines' limit curves (an
     CHECK(cubic.bspline_order() == 4);
     for (std::size_t n : {1, 3, 8}) {
         const auto p = test::random_rational_polygon(rng, n);
-        require_same_moments<3>(sm::moments<3>(quadratic, p), sm::moments<sm::chaikin, 3>(p));
-        require_same_moments<3>(sm::moments<3>(cubic, p), sm::moments<sm::cubic_bspline, 3>(p));
+        require_same_moments<3>(sm::moments<3>(quadratic, p), sm::moments<3>(sm::chaikin, p));
+        require_same_moments<3>(sm::moments<3>(cubic, p), sm::moments<3>(sm::cubic_bspline, p));
         const auto segments = test::bspline_segments(p, 4);
         const auto m = sm::moments<3>(cubic, p);
         for (int d = 0; d <= 3; ++d)
@@ -362,8 +389,9 @@ TEST_CASE("custom: ternary B-splines have the binary B-splines' limit curves (an
 }
 
 TEST_CASE("custom: the ternary interpolatory four-point scheme: invariance, calibration, limit polygons") {
-    const auto s = sm::solve_scheme(ternary_four_point(frac(1, 11)), 2, "ternary-four-point");
-    REQUIRE(s);
+    const auto s_solved = sm::solve_scheme(ternary_four_point(frac(1, 11)), 2, "ternary-four-point");
+    REQUIRE(s_solved);
+    const sm::custom_scheme& s = *s_solved;
     CHECK(s.arity() == 3);
     CHECK(s.support() == 5);
     CHECK(s.bspline_order() == 0);
@@ -389,7 +417,7 @@ TEST_CASE("custom: the ternary interpolatory four-point scheme: invariance, cali
     const auto target = sm::moments<2>(s, curve);
     REQUIRE(target);
     for (int step = 0; step < 7; ++step) curve = sm::subdivide(s, curve);
-    const auto polygon = sm::moments<sm::linear, 2>(curve);
+    const auto polygon = sm::moments<2>(sm::linear, curve);
     REQUIRE(polygon);
     for (int d = 0; d <= 2; ++d)
         for (int q = 0; q <= d; ++q)

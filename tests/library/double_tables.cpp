@@ -41,7 +41,7 @@ TEST_CASE("double tables: the unit square gets M_pq = 1/((p+1)(q+1)) at every de
     sm::for_each_scheme([&](auto tag) {
         using S = decltype(tag);
         constexpr int D = S::max_degree;
-        const auto m = sm::moments<S, D>(calibration_square(S::support));
+        const auto m = sm::moments<D>(S{}, calibration_square(S::support));
         REQUIRE(m);
         for (int d = 0; d <= D; ++d)
             for (int q = 0; q <= d; ++q) {
@@ -58,10 +58,10 @@ TEST_CASE("double tables: one subdivision step keeps every moment, at every degr
         constexpr int D = S::max_degree;
         for (std::size_t n : {3u, 9u, 25u}) {
             const auto p = test::translated(test::random_star(rng, n), 0.4, -0.3);
-            const auto once = sm::subdivide<S>(p);
+            const auto once = sm::subdivide(S{}, p);
             REQUIRE(once.size() == 2 * n);
-            const auto a = sm::moments<S, D>(p);
-            const auto b = sm::moments<S, D>(once);
+            const auto a = sm::moments<D>(S{}, p);
+            const auto b = sm::moments<D>(S{}, once);
             REQUIRE(a);
             REQUIRE(b);
             const double radius = largest_coordinate(p);
@@ -84,15 +84,15 @@ TEST_CASE("double tables: the polygons of repeated subdivision converge to the m
     sm::for_each_scheme([&](auto tag) {
         using S = decltype(tag);
         constexpr int D = S::max_degree;
-        const auto limit = sm::moments<S, D>(p);
+        const auto limit = sm::moments<D>(S{}, p);
         REQUIRE(limit);
         const double radius = largest_coordinate(p);
         std::vector<test::point> polygon = p;
         double previous[dt::moment_count(D)] = {};
         for (int level = 1; level <= 8; ++level) {
-            polygon = sm::subdivide<S>(polygon);
+            polygon = sm::subdivide(S{}, polygon);
             if (level < 6) continue;
-            const auto m = sm::moments<sm::linear, D>(polygon);
+            const auto m = sm::moments<D>(sm::linear, polygon);
             REQUIRE(m);
             for (int d = 0; d <= D; ++d)
                 for (int q = 0; q <= d; ++q) {

@@ -68,13 +68,15 @@ void check_principal_frame(const E& e) {
     }
 }
 
-/// Inertia about the origin from the raw volume moments: density (tr(S) E - S), S the matrix of
-/// second moments ∫ x_i x_j.
-template <class E, class T>
-std::array<std::array<T, 3>, 3> inertia_about_origin(const E& e, const T& density) {
-    const T s[3][3] = {{e.moment(2, 0, 0), e.moment(1, 1, 0), e.moment(1, 0, 1)},
-                       {e.moment(1, 1, 0), e.moment(0, 2, 0), e.moment(0, 1, 1)},
-                       {e.moment(1, 0, 1), e.moment(0, 1, 1), e.moment(0, 0, 2)}};
+/// Inertia about the origin from the raw volume moments m (extruded_moments, signed with the
+/// curve's orientation): density (tr(S) E - S), S the matrix of second moments ∫ x_i x_j of the
+/// body (the moments negated for a clockwise curve).
+template <class M, class T>
+std::array<std::array<T, 3>, 3> inertia_about_origin(const M& m, const T& density) {
+    const T sign = m(0, 0, 0) < 0 ? T(-1) : T(1);
+    const T s[3][3] = {{sign * m(2, 0, 0), sign * m(1, 1, 0), sign * m(1, 0, 1)},
+                       {sign * m(1, 1, 0), sign * m(0, 2, 0), sign * m(0, 1, 1)},
+                       {sign * m(1, 0, 1), sign * m(0, 1, 1), sign * m(0, 0, 2)}};
     const T trace = s[0][0] + s[1][1] + s[2][2];
     std::array<std::array<T, 3>, 3> r;
     for (std::size_t i = 0; i < 3; ++i)
@@ -106,7 +108,7 @@ TEST_CASE("extrusion: a box, by the formulas of a solid cuboid") {
     const double c = z1 - z0;
     const double density = 0.5;
     const std::vector<test::point> p = {{0, 0}, {a, 0}, {a, b}, {0, b}};
-    const auto e = sm::extruded_mass_properties<sm::linear>(p, z0, z1, density);
+    const auto e = sm::extruded_mass_properties(sm::linear, p, z0, z1, density);
     REQUIRE(e);
     const double m = density * a * b * c;
     CHECK(e->mass == Approx(m).epsilon(1e-14));
@@ -129,11 +131,13 @@ TEST_CASE("extrusion: a box, by the formulas of a solid cuboid") {
         return std::pow(a, i + 1) / (i + 1) * std::pow(b, j + 1) / (j + 1) *
                (std::pow(z1, k + 1) - std::pow(z0, k + 1)) / (k + 1);
     };
+    const auto moments = sm::extruded_moments<2>(sm::linear, p, z0, z1);
+    REQUIRE(moments);
     for (int d = 0; d <= 2; ++d)
         for (int j = 0; j <= d; ++j)
             for (int k = 0; k <= 2; ++k) {
                 INFO("M_" << d - j << j << k);
-                CHECK(e->moment(d - j, j, k) == Approx(box_moment(d - j, j, k)).epsilon(1e-14).margin(1e-13));
+                CHECK((*moments)(d - j, j, k) == Approx(box_moment(d - j, j, k)).epsilon(1e-14).margin(1e-13));
             }
 }
 
@@ -144,7 +148,7 @@ TEST_CASE("extrusion: a rotated box has the box's principal moments and the rota
         for (const double angle : {0.0, 0.3, 1.2, -0.7, 2.0}) {
             INFO("depth " << depth << ", angle " << angle);
             const auto e =
-                sm::extruded_mass_properties<sm::linear>(test::rectangle(3, 1, angle, 5, -2), 1.0, 1.0 + depth);
+                sm::extruded_mass_properties(sm::linear, test::rectangle(3, 1, angle, 5, -2), 1.0, 1.0 + depth);
             REQUIRE(e);
             const double m = 3 * depth;
             // (moment, axis): about the long side, the short side, and z.
@@ -182,20 +186,22 @@ TEST_CASE("extrusion: the parallel-axis theorem on the raw volume moments, every
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         INFO(scheme::name);
-        const auto e = sm::extruded_mass_properties<scheme>(p, -0.75, 3.0, 1.5);
+        const auto e = sm::extruded_mass_properties(tag, p, -0.75, 3.0, 1.5);
+        const auto m = sm::extruded_moments<2>(tag, p, -0.75, 3.0);
         REQUIRE(e);
-        const auto origin = inertia_about_origin(*e, 1.5);
+        REQUIRE(m);
+        const auto origin = inertia_about_origin(*m, 1.5);
         const auto moved = inertia_moved_to_origin(*e);
         const double size = largest_entry(origin);
         for (std::size_t i = 0; i < 3; ++i)
             for (std::size_t j = 0; j < 3; ++j)
                 CHECK(moved[i][j] == Approx(origin[i][j]).epsilon(0).margin(1e-13 * size));
-        CHECK(e->mass == Approx(1.5 * e->moment(0, 0, 0)).epsilon(1e-15));
-        CHECK(e->center[0] == Approx(e->moment(1, 0, 0) / e->moment(0, 0, 0)).epsilon(1e-14));
-        CHECK(e->center[2] == Approx(e->moment(0, 0, 1) / e->moment(0, 0, 0)).epsilon(1e-14));
+        CHECK(e->mass == Approx(1.5 * (*m)(0, 0, 0)).epsilon(1e-15));
+        CHECK(e->center[0] == Approx((*m)(1, 0, 0) / (*m)(0, 0, 0)).epsilon(1e-14));
+        CHECK(e->center[2] == Approx((*m)(0, 0, 1) / (*m)(0, 0, 0)).epsilon(1e-14));
         check_principal_frame(*e);
         // The planar part is mass_properties' with the area times the depth.
-        const auto planar = sm::mass_properties<scheme>(p, 1.5);
+        const auto planar = sm::mass_properties(tag, p, 1.5);
         REQUIRE(planar);
         CHECK(e->mass == Approx(planar->mass * 3.75).epsilon(1e-15));
         CHECK(e->inertia[2][2] == Approx(planar->rotational_inertia * 3.75).epsilon(1e-14));
@@ -209,8 +215,8 @@ TEST_CASE("extrusion: either orientation gives the same body, with positive mass
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         INFO(scheme::name);
-        const auto a = sm::extruded_mass_properties<scheme>(p, 0.0, 2.0);
-        const auto b = sm::extruded_mass_properties<scheme>(test::reversed(p), 0.0, 2.0);
+        const auto a = sm::extruded_mass_properties(tag, p, 0.0, 2.0);
+        const auto b = sm::extruded_mass_properties(tag, test::reversed(p), 0.0, 2.0);
         REQUIRE(a);
         REQUIRE(b);
         CHECK(a->mass > 0);
@@ -222,39 +228,44 @@ TEST_CASE("extrusion: either orientation gives the same body, with positive mass
             for (std::size_t j = 0; j < 3; ++j)
                 CHECK(b->inertia[i][j] == Approx(a->inertia[i][j]).epsilon(0).margin(1e-13 * a->inertia[2][2]));
         }
-        CHECK(b->moment(1, 1, 2) == Approx(a->moment(1, 1, 2)).epsilon(1e-13));
+        // The moments stay signed with the orientation, as moments() are.
+        const auto ma = sm::extruded_moments<2>(tag, p, 0.0, 2.0);
+        const auto mb = sm::extruded_moments<2>(tag, test::reversed(p), 0.0, 2.0);
+        REQUIRE(ma);
+        REQUIRE(mb);
+        CHECK(-(*mb)(1, 1, 2) == Approx((*ma)(1, 1, 2)).epsilon(1e-13));
     });
 }
 
 TEST_CASE("extrusion: empty and non-finite extents, densities and curves") {
     const std::vector<test::point> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(square, 1.0, 1.0).status() == sm::status::empty_extent);
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(square, 2.0, 1.0).status() == sm::status::empty_extent);
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(square, -0.0, 0.0).status() == sm::status::empty_extent);
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(square, 0.0, 1e-300));
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(std::vector<test::point>{}, 0.0, 1.0).status() ==
+    CHECK(sm::extruded_mass_properties(sm::chaikin, square, 1.0, 1.0).status() == sm::status::empty_extent);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, square, 2.0, 1.0).status() == sm::status::empty_extent);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, square, -0.0, 0.0).status() == sm::status::empty_extent);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, square, 0.0, 1e-300));
+    CHECK(sm::extruded_mass_properties(sm::chaikin, std::vector<test::point>{}, 0.0, 1.0).status() ==
           sm::status::no_points);
     const std::vector<test::point> line = {{0, 1}, {1, 1}, {3, 1}};
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(line, 0.0, 1.0).status() == sm::status::zero_area);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, line, 0.0, 1.0).status() == sm::status::zero_area);
     // The extent is checked before the area: a wrong call is reported as such.
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(line, 1.0, 0.0).status() == sm::status::empty_extent);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, line, 1.0, 0.0).status() == sm::status::empty_extent);
     const submoments_test::fp_traps_off traps_off;
     for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
-        CHECK(sm::extruded_mass_properties<sm::chaikin>(square, bad, 1.0).status() == sm::status::non_finite_input);
-        CHECK(sm::extruded_mass_properties<sm::chaikin>(square, 0.0, bad).status() == sm::status::non_finite_input);
-        CHECK(sm::extruded_mass_properties<sm::chaikin>(square, 0.0, 1.0, bad).status() ==
+        CHECK(sm::extruded_mass_properties(sm::chaikin, square, bad, 1.0).status() == sm::status::non_finite_input);
+        CHECK(sm::extruded_mass_properties(sm::chaikin, square, 0.0, bad).status() == sm::status::non_finite_input);
+        CHECK(sm::extruded_mass_properties(sm::chaikin, square, 0.0, 1.0, bad).status() ==
               sm::status::non_finite_input);
     }
     // A depth beyond the range of double: the extent is finite, the mass is not.
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(square, -1.5e308, 1.5e308).status() ==
+    CHECK(sm::extruded_mass_properties(sm::chaikin, square, -1.5e308, 1.5e308).status() ==
           sm::status::non_finite_input);
     const std::vector<test::point> bad_point = {{0, 0}, {1, 0}, {0, NAN}};
-    CHECK(sm::extruded_mass_properties<sm::chaikin>(bad_point, 0.0, 1.0).status() == sm::status::non_finite_input);
+    CHECK(sm::extruded_mass_properties(sm::chaikin, bad_point, 0.0, 1.0).status() == sm::status::non_finite_input);
 }
 
 TEST_CASE("extrusion: float, long double and interleaved points, and density scales mass and inertia") {
     const auto p = test::rectangle(4, 2, 0.4, 1, -1);
-    const auto d = sm::extruded_mass_properties<sm::cubic_bspline>(p, 0.0, 3.0);
+    const auto d = sm::extruded_mass_properties(sm::cubic_bspline, p, 0.0, 3.0);
     REQUIRE(d);
     std::vector<float> xy;
     std::vector<std::array<long double, 2>> l;
@@ -262,8 +273,8 @@ TEST_CASE("extrusion: float, long double and interleaved points, and density sca
         xy.insert(xy.end(), {static_cast<float>(v[0]), static_cast<float>(v[1])});
         l.push_back({v[0], v[1]});
     }
-    const auto f = sm::extruded_mass_properties<sm::cubic_bspline>(xy.data(), p.size(), 0.0f, 3.0f);
-    const auto ld = sm::extruded_mass_properties<sm::cubic_bspline>(l, 0.0L, 3.0L);
+    const auto f = sm::extruded_mass_properties(sm::cubic_bspline, sm::interleaved(xy.data(), p.size()), 0.0f, 3.0f);
+    const auto ld = sm::extruded_mass_properties(sm::cubic_bspline, l, 0.0L, 3.0L);
     REQUIRE(f);
     REQUIRE(ld);
     CHECK(f->mass == Approx(d->mass).epsilon(1e-6));
@@ -274,12 +285,11 @@ TEST_CASE("extrusion: float, long double and interleaved points, and density sca
         for (std::size_t j = 0; j < 3; ++j)
             CHECK(f->principal_axes[i][j] == Approx(d->principal_axes[i][j]).epsilon(0).margin(1e-5));
     }
-    const auto heavy = sm::extruded_mass_properties<sm::cubic_bspline>(p, 0.0, 3.0, -2.0);
+    const auto heavy = sm::extruded_mass_properties(sm::cubic_bspline, p, 0.0, 3.0, -2.0);
     REQUIRE(heavy);
     CHECK(heavy->mass == -2 * d->mass);
     CHECK(heavy->center == d->center);
     CHECK(heavy->inertia[1][1] == -2 * d->inertia[1][1]);
-    CHECK(heavy->moment(2, 0, 1) == d->moment(2, 0, 1));  // unit density
     CHECK(heavy->principal_moments[0] == Approx(-2 * d->principal_moments[2]).epsilon(1e-14));  // largest first
 }
 
@@ -287,9 +297,8 @@ TEST_CASE("extrusion: no heap allocation for float and double") {
     double sink = 0;
     const std::size_t made = test::allocations_while([&](const auto& p, const auto& q) {
         sm::for_each_scheme([&](auto tag) {
-            using scheme = decltype(tag);
-            sink += sm::extruded_mass_properties<scheme>(p, -1.0, 1.0, 2.0)->principal_moments[0];
-            sink += static_cast<double>(sm::extruded_mass_properties<scheme>(q, 0.0f, 1.0f)->inertia[0][1]);
+            sink += sm::extruded_mass_properties(tag, p, -1.0, 1.0, 2.0)->principal_moments[0];
+            sink += static_cast<double>(sm::extruded_mass_properties(tag, q, 0.0f, 1.0f)->inertia[0][1]);
         });
     });
     CHECK(made == 0);
@@ -317,7 +326,7 @@ TEST_CASE("extrusion: a box and a rationally rotated box, exactly") {
     const mpq_class z1 = 2;
     const mpq_class c = z1 - z0;
     const mpq_class density = frac(2, 3);
-    const auto e = sm::extruded_mass_properties<sm::linear>(box, z0, z1, density);
+    const auto e = sm::extruded_mass_properties(sm::linear, box, z0, z1, density);
     REQUIRE(e);
     const mpq_class m = density * 3 * c;
     CHECK(e->mass == m);
@@ -328,10 +337,13 @@ TEST_CASE("extrusion: a box and a rationally rotated box, exactly") {
     CHECK(e->inertia[0][1] == 0);
     CHECK(e->inertia[0][2] == 0);
     CHECK(e->inertia[1][2] == 0);
-    CHECK(e->moment(0, 0, 0) == 3 * c);
-    CHECK(e->moment(2, 0, 2) == 9 * (z1 * z1 * z1 - z0 * z0 * z0) / 3);
-    CHECK(e->moment(1, 1, 1) == frac(9, 2) * frac(1, 2) * (z1 * z1 - z0 * z0) / 2);
-    CHECK(e->moment(0, 2, 0) == 3 * frac(1, 3) * c);
+    const auto moments = sm::extruded_moments<2>(sm::linear, box, z0, z1);
+    REQUIRE(moments);
+    CHECK((*moments)(0, 0, 0) == 3 * c);
+    CHECK((*moments)(2, 0, 2) == 9 * (z1 * z1 * z1 - z0 * z0 * z0) / 3);
+    CHECK((*moments)(1, 1, 1) == frac(9, 2) * frac(1, 2) * (z1 * z1 - z0 * z0) / 2);
+    CHECK((*moments)(0, 2, 0) == 3 * frac(1, 3) * c);
+    CHECK((*moments)(0, 0, 3) == 3 * (z1 * z1 * z1 * z1 - z0 * z0 * z0 * z0) / 4);  // any power of z
     // A diagonal tensor: the principal moments and axes are exact too. About y, z, x, in this order.
     CHECK(e->principal_moments == std::array<mpq_class, 3>{m / 12 * (9 + c * c), m / 12 * 10, m / 12 * (1 + c * c)});
     using column = std::array<mpq_class, 3>;
@@ -346,7 +358,7 @@ TEST_CASE("extrusion: a box and a rationally rotated box, exactly") {
     std::vector<qpoint> turned;
     for (const auto& v : box)
         turned.push_back({frac(3, 5) * v[0] - frac(4, 5) * v[1] + 7, frac(4, 5) * v[0] + frac(3, 5) * v[1]});
-    const auto r = sm::extruded_mass_properties<sm::linear>(turned, z0, z1, density);
+    const auto r = sm::extruded_mass_properties(sm::linear, turned, z0, z1, density);
     REQUIRE(r);
     const mpq_class along = m / 12 * (1 + c * c);
     const mpq_class across = m / 12 * (9 + c * c);
@@ -372,12 +384,14 @@ TEST_CASE("extrusion: the parallel-axis theorem holds exactly for mpq_class, eit
     std::mt19937_64 rng(83);
     const auto p = test::random_rational_polygon(rng, 6);
     for (const auto& curve : {p, test::reversed(p)}) {
-        const auto e = sm::extruded_mass_properties<sm::cubic_bspline>(curve, frac(-1, 3), frac(5, 2), frac(7, 4));
+        const auto e = sm::extruded_mass_properties(sm::cubic_bspline, curve, frac(-1, 3), frac(5, 2), frac(7, 4));
+        const auto m = sm::extruded_moments<2>(sm::cubic_bspline, curve, frac(-1, 3), frac(5, 2));
         REQUIRE(e);
+        REQUIRE(m);
         CHECK(e->mass > 0);
-        CHECK(inertia_moved_to_origin(*e) == inertia_about_origin(*e, frac(7, 4)));
+        CHECK(inertia_moved_to_origin(*e) == inertia_about_origin(*m, frac(7, 4)));
     }
-    CHECK(sm::extruded_mass_properties<sm::cubic_bspline>(p, frac(1, 3), frac(1, 3)).status() ==
+    CHECK(sm::extruded_mass_properties(sm::cubic_bspline, p, frac(1, 3), frac(1, 3)).status() ==
           sm::status::empty_extent);
 }
 

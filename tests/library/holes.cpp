@@ -36,14 +36,14 @@ std::vector<point> square(double x0, double y0, double side, bool clockwise) {
 
 TEST_CASE("holes: a square with a square hole under the linear scheme") {
     const std::vector<std::vector<point>> region = {square(0, 0, 4, false), square(1, 1, 2, true)};
-    const auto a = sm::area<sm::linear>(region);
+    const auto a = sm::area(sm::linear, region);
     REQUIRE(a);
     CHECK(*a == 12);
-    const auto c = sm::centroid<sm::linear>(region);
+    const auto c = sm::centroid(sm::linear, region);
     REQUIRE(c);
     CHECK((*c)[0] == Approx(2).epsilon(1e-15));
     CHECK((*c)[1] == Approx(2).epsilon(1e-15));
-    const auto m = sm::mass_properties<sm::linear>(region, 2.0);
+    const auto m = sm::mass_properties(sm::linear, region, 2.0);
     REQUIRE(m);
     CHECK(m->mass == Approx(24).epsilon(1e-15));
     // Polar inertia of a square of side s about its center: s^4 / 6 per unit density.
@@ -59,9 +59,9 @@ TEST_CASE("holes: the sum of the curves, far from the origin, for every scheme")
     sm::for_each_scheme([&](auto tag) {
         using S = decltype(tag);
         INFO(S::name);
-        const auto both = sm::central_moments<S, 2>(region);
-        const auto m_outer = sm::moments<S, 2>(outer);
-        const auto m_hole = sm::moments<S, 2>(hole);
+        const auto both = sm::central_moments<2>(S{}, region);
+        const auto m_outer = sm::moments<2>(S{}, outer);
+        const auto m_hole = sm::moments<2>(S{}, hole);
         REQUIRE(both);
         REQUIRE(m_outer);
         REQUIRE(m_hole);
@@ -69,13 +69,13 @@ TEST_CASE("holes: the sum of the curves, far from the origin, for every scheme")
         CHECK(both->area == Approx(area).epsilon(1e-13));
         CHECK(both->area < (*m_outer)(0, 0));
         const double cx = ((*m_outer)(1, 0) + (*m_hole)(1, 0)) / area;
-        CHECK(both->centroid[0] == Approx(cx).epsilon(1e-15));
+        CHECK(both->center[0] == Approx(cx).epsilon(1e-15));
         // Subdivision of each curve keeps the moments of the region, up to the rounding of the
         // new points: about 1e6 eps = 2e-10 in each coordinate, so 1e-9 of the area here.
-        const auto finer = sm::subdivide<S>(region);
+        const auto finer = sm::subdivide(S{}, region);
         REQUIRE(finer.size() == 3);
         CHECK(finer[1].empty());
-        const auto again = sm::area<S>(finer);
+        const auto again = sm::area(S{}, finer);
         REQUIRE(again);
         CHECK(*again == Approx(both->area).epsilon(1e-9));
     });
@@ -83,17 +83,17 @@ TEST_CASE("holes: the sum of the curves, far from the origin, for every scheme")
 
 TEST_CASE("holes: statuses of curve ranges") {
     const std::vector<std::vector<point>> none;
-    CHECK(sm::area<sm::chaikin>(none).status() == sm::status::no_points);
+    CHECK(sm::area(sm::chaikin, none).status() == sm::status::no_points);
     const std::vector<std::vector<point>> empty_curves(3);
-    CHECK(sm::area<sm::chaikin>(empty_curves).status() == sm::status::no_points);
+    CHECK(sm::area(sm::chaikin, empty_curves).status() == sm::status::no_points);
     const std::vector<std::vector<point>> bad = {square(0, 0, 1, false), {{0, 0}, {NAN, 1}, {1, 1}}};
-    CHECK(sm::mass_properties<sm::chaikin>(bad).status() == sm::status::non_finite_input);
+    CHECK(sm::mass_properties(sm::chaikin, bad).status() == sm::status::non_finite_input);
     // A hole that cancels the outer curve exactly: no area.
     const std::vector<std::vector<point>> cancel = {square(0, 0, 1, false), square(0, 0, 1, true)};
-    CHECK(sm::centroid<sm::four_point>(cancel).status() == sm::status::zero_area);
+    CHECK(sm::centroid(sm::four_point, cancel).status() == sm::status::zero_area);
     // Points of any accepted type, float here.
     const std::vector<std::vector<vec2>> floats = {{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {{0.5f, 0.5f}, {0.5f, 1}, {1, 1}, {1, 0.5f}}};
-    const auto a = sm::area<sm::linear>(floats);
+    const auto a = sm::area(sm::linear, floats);
     REQUIRE(a);
     CHECK(*a == Approx(3.75f));
 }
@@ -104,11 +104,12 @@ TEST_CASE("holes: exact with mpq_class, and with a run-time scheme") {
     const auto a = test::random_rational_polygon(rng, 6);
     const auto b = test::random_rational_polygon(rng, 4);
     const std::vector<std::vector<test::qpoint>> both = {a, b};
-    const auto s = sm::solve_scheme(sm::family_mask("dual-three-point", mpq_class(1, 32)), 2);
-    REQUIRE(s);
-    const auto m = sm::moments<sm::dual_three_point, 2>(both);
-    const auto ma = sm::moments<sm::dual_three_point, 2>(a);
-    const auto mb = sm::moments<sm::dual_three_point, 2>(b);
+    const auto s_solved = sm::solve_scheme(sm::family_mask("dual-three-point", mpq_class(1, 32)), 2);
+    REQUIRE(s_solved);
+    const sm::custom_scheme& s = *s_solved;
+    const auto m = sm::moments<2>(sm::dual_three_point, both);
+    const auto ma = sm::moments<2>(sm::dual_three_point, a);
+    const auto mb = sm::moments<2>(sm::dual_three_point, b);
     const auto mc = sm::moments<2>(s, both);
     REQUIRE(m);
     REQUIRE(mc);

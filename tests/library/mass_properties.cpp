@@ -22,7 +22,7 @@ TEST_CASE("mass_properties: a rectangle, in b2MassData conventions") {
     const double w = 4;
     const double h = 2;
     const double density = 0.75;
-    const auto m = sm::mass_properties<sm::linear>(rectangle(w, h, 0, 10, -20), density);
+    const auto m = sm::mass_properties(sm::linear, rectangle(w, h, 0, 10, -20), density);
     REQUIRE(m);
     CHECK(m->mass == Approx(density * w * h));
     CHECK(m->center[0] == Approx(10));
@@ -38,7 +38,7 @@ TEST_CASE("mass_properties: a rectangle, in b2MassData conventions") {
 
 TEST_CASE("mass_properties: principal axes of a rotated rectangle") {
     for (double angle : {0.3, 1.2, -0.7, 1.5}) {
-        const auto m = sm::mass_properties<sm::linear>(rectangle(3, 1, angle, 1, 2));
+        const auto m = sm::mass_properties(sm::linear, rectangle(3, 1, angle, 1, 2));
         REQUIRE(m);
         CHECK(m->principal_moments[0] == Approx(27.0 / 12));
         CHECK(m->principal_moments[1] == Approx(3.0 / 12));
@@ -47,7 +47,7 @@ TEST_CASE("mass_properties: principal axes of a rotated rectangle") {
         CHECK(m->mu20 + m->mu02 == Approx(m->principal_moments[0] + m->principal_moments[1]));
     }
     // A tall rectangle: the major axis is vertical, angle pi/2.
-    const auto tall = sm::mass_properties<sm::linear>(rectangle(1, 3, 0, 0, 0));
+    const auto tall = sm::mass_properties(sm::linear, rectangle(1, 3, 0, 0, 0));
     REQUIRE(tall);
     CHECK(tall->principal_angle == Approx(std::acos(0.0)));
 }
@@ -56,9 +56,8 @@ TEST_CASE("mass_properties: the same for either orientation, positive for simple
     std::mt19937_64 rng(41);
     const auto p = test::translated(test::random_star(rng, 15), -4, 9);
     sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        const auto a = sm::mass_properties<scheme>(p, 2.0);
-        const auto b = sm::mass_properties<scheme>(test::reversed(p), 2.0);
+        const auto a = sm::mass_properties(tag, p, 2.0);
+        const auto b = sm::mass_properties(tag, test::reversed(p), 2.0);
         REQUIRE(a);
         REQUIRE(b);
         CHECK(a->mass > 0);
@@ -79,7 +78,7 @@ TEST_CASE("mass_properties: agrees with the polygon formulas for the linear sche
     const auto pm = test::polygon_moments(p);
     const double cx = pm[1] / pm[0];
     const double cy = pm[2] / pm[0];
-    const auto m = sm::mass_properties<sm::linear>(p);
+    const auto m = sm::mass_properties(sm::linear, p);
     REQUIRE(m);
     CHECK(m->mass == Approx(pm[0]));
     CHECK(m->mu20 == Approx(pm[3] - cx * pm[1]).epsilon(1e-12));
@@ -90,21 +89,20 @@ TEST_CASE("mass_properties: agrees with the polygon formulas for the linear sche
 TEST_CASE("mass_properties: a figure eight uses the difference of its lobes") {
     // Counter-clockwise lobe of area 2, clockwise lobe of area 3: mass 1, flipped positive.
     const std::vector<test::point> eight = {{0, 0}, {2, -1}, {2, 1}, {0, 0}, {-3, -1}, {-3, 1}};
-    const auto m = sm::mass_properties<sm::linear>(eight);
+    const auto m = sm::mass_properties(sm::linear, eight);
     REQUIRE(m);
     CHECK(m->mass == Approx(1));
 }
 
 TEST_CASE("mass_properties: status of empty, non-finite and zero-area input") {
-    CHECK(sm::mass_properties<sm::chaikin>(std::vector<test::point>{}).status() == sm::status::no_points);
+    CHECK(sm::mass_properties(sm::chaikin, std::vector<test::point>{}).status() == sm::status::no_points);
     const std::vector<test::point> line = {{0, 1}, {1, 1}, {3, 1}};
     sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        CHECK(sm::mass_properties<scheme>(line).status() == sm::status::zero_area);
+        CHECK(sm::mass_properties(tag, line).status() == sm::status::zero_area);
     });
     const submoments_test::fp_traps_off traps_off;
     const float xy[] = {0, 0, 1, 0, 1, HUGE_VALF};
-    CHECK(sm::mass_properties<sm::four_point>(xy, 3).status() == sm::status::non_finite_input);
+    CHECK(sm::mass_properties(sm::four_point, sm::interleaved(xy, 3)).status() == sm::status::non_finite_input);
 }
 
 TEST_CASE("mass_properties: a center beyond the range of T is zero_area, as for centroid") {
@@ -114,19 +112,18 @@ TEST_CASE("mass_properties: a center beyond the range of T is zero_area, as for 
     const float s = 1e34f;
     const float t = s * (1 + 1e-5f);
     const std::vector<std::array<float, 2>> eight = {{0, 0}, {s, -s}, {s, s}, {0, 0}, {-t, -s}, {-t, s}};
-    CHECK(sm::centroid<sm::linear>(eight).status() == sm::status::zero_area);
-    CHECK(sm::central_moments<sm::linear, 2>(eight).status() == sm::status::zero_area);
-    CHECK(sm::mass_properties<sm::linear>(eight).status() == sm::status::zero_area);
+    CHECK(sm::centroid(sm::linear, eight).status() == sm::status::zero_area);
+    CHECK(sm::central_moments<2>(sm::linear, eight).status() == sm::status::zero_area);
+    CHECK(sm::mass_properties(sm::linear, eight).status() == sm::status::zero_area);
 }
 
 TEST_CASE("mass_properties: collinear points off the axes are zero_area, a thin sliver is not") {
     const auto thin = test::sliver(1e-7);
     sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        CHECK(sm::mass_properties<scheme>(test::slanted_collinear()).status() == sm::status::zero_area);
-        CHECK(sm::mass_properties<scheme>(test::far_collinear()).status() == sm::status::zero_area);
-        CHECK(sm::mass_properties<scheme>(test::reversed(test::slanted_collinear())).status() == sm::status::zero_area);
-        const auto m = sm::mass_properties<scheme>(thin);
+        CHECK(sm::mass_properties(tag, test::slanted_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::mass_properties(tag, test::far_collinear()).status() == sm::status::zero_area);
+        CHECK(sm::mass_properties(tag, test::reversed(test::slanted_collinear())).status() == sm::status::zero_area);
+        const auto m = sm::mass_properties(tag, thin);
         REQUIRE(m);
         CHECK(m->mass > 0);
         CHECK(m->rotational_inertia > 0);
@@ -139,25 +136,25 @@ TEST_CASE("mass_properties: collinear points off the axes are zero_area, a thin 
 
 TEST_CASE("mass_properties: density: NaN and infinity are rejected, negative scales mass and inertia") {
     const auto p = rectangle(4, 2, 0.3, 1, 1);
-    const auto unit = sm::mass_properties<sm::cubic_bspline>(p);
+    const auto unit = sm::mass_properties(sm::cubic_bspline, p);
     REQUIRE(unit);
     {
         const submoments_test::fp_traps_off traps_off;
         for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
-            CHECK(sm::mass_properties<sm::cubic_bspline>(p, bad).status() == sm::status::non_finite_input);
+            CHECK(sm::mass_properties(sm::cubic_bspline, p, bad).status() == sm::status::non_finite_input);
         }
-        CHECK(sm::mass_properties<sm::cubic_bspline>(std::vector<std::array<float, 2>>{{0, 0}, {1, 0}, {0, 1}},
+        CHECK(sm::mass_properties(sm::cubic_bspline, std::vector<std::array<float, 2>>{{0, 0}, {1, 0}, {0, 1}},
                                                      std::nanf(""))
                   .status() == sm::status::non_finite_input);
     }
-    const auto negative = sm::mass_properties<sm::cubic_bspline>(p, -2.0);
+    const auto negative = sm::mass_properties(sm::cubic_bspline, p, -2.0);
     REQUIRE(negative);
     CHECK(negative->mass == -2 * unit->mass);
     CHECK(negative->rotational_inertia == -2 * unit->rotational_inertia);
     CHECK(negative->center == unit->center);
     CHECK(negative->mu20 == unit->mu20);
     CHECK(negative->principal_moments == unit->principal_moments);
-    const auto zero = sm::mass_properties<sm::cubic_bspline>(p, 0.0);
+    const auto zero = sm::mass_properties(sm::cubic_bspline, p, 0.0);
     REQUIRE(zero);
     CHECK(zero->mass == 0);
     CHECK(zero->center == unit->center);
@@ -167,9 +164,8 @@ TEST_CASE("mass_properties: no heap allocation for float and double") {
     double sink = 0;
     const std::size_t made = test::allocations_while([&](const auto& p, const auto& q) {
         sm::for_each_scheme([&](auto tag) {
-            using scheme = decltype(tag);
-            sink += sm::mass_properties<scheme>(p, 2.0)->rotational_inertia;
-            sink += static_cast<double>(sm::mass_properties<scheme>(q, 2.0f)->principal_angle);
+            sink += sm::mass_properties(tag, p, 2.0)->rotational_inertia;
+            sink += static_cast<double>(sm::mass_properties(tag, q, 2.0f)->principal_angle);
         });
     });
     CHECK(made == 0);

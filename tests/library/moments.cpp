@@ -88,7 +88,7 @@ TEST_CASE("moments: the linear scheme gives the polygon's moments (triangle fans
     for (std::size_t n : {3u, 4u, 7u, 50u}) {
         const auto p = test::random_star(rng, n);
         const auto expected = test::polygon_moments(p);
-        const auto m = sm::moments<sm::linear, 2>(p);
+        const auto m = sm::moments<2>(sm::linear, p);
         REQUIRE(m);
         const double size = std::fabs(expected[0]);
         CHECK((*m)(0, 0) == Approx(expected[0]).epsilon(1e-14));
@@ -103,7 +103,7 @@ TEST_CASE("moments: the linear scheme gives the polygon's moments (triangle fans
 TEST_CASE("moments: every point form gives the same moments") {
     std::mt19937_64 rng(12);
     const auto p = test::random_star(rng, 9);
-    const auto expected = sm::moments<sm::four_point, 3>(p);
+    const auto expected = sm::moments<3>(sm::four_point, p);
     REQUIRE(expected);
 
     std::vector<dvec2> accessors;
@@ -116,10 +116,10 @@ TEST_CASE("moments: every point form gives the same moments") {
     std::array<test::point, 9> fixed{};
     for (std::size_t i = 0; i < 9; ++i) fixed[i] = p[i];
 
-    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(accessors), expected);
-    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(xy.data(), p.size()), expected);
-    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(fixed), expected);
-    check_same<sm::four_point>(sm::moments<sm::four_point, 3>(span_like<test::point>{p.data(), p.size()}), expected);
+    check_same<sm::four_point_scheme>(sm::moments<3>(sm::four_point, accessors), expected);
+    check_same<sm::four_point_scheme>(sm::moments<3>(sm::four_point, sm::interleaved(xy.data(), p.size())), expected);
+    check_same<sm::four_point_scheme>(sm::moments<3>(sm::four_point, fixed), expected);
+    check_same<sm::four_point_scheme>(sm::moments<3>(sm::four_point, span_like<test::point>{p.data(), p.size()}), expected);
 
     // Float coordinates: computed from the same values, rounded once at the end.
     std::vector<vec2> f;
@@ -128,17 +128,16 @@ TEST_CASE("moments: every point form gives the same moments") {
         f.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
         fd.push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
     }
-    const sm::result<sm::moment_set<float, 3>> mf = sm::moments<sm::four_point, 3>(f);
-    const auto md = sm::moments<sm::four_point, 3>(fd);
+    const sm::result<sm::moment_set<float, 3>> mf = sm::moments<3>(sm::four_point, f);
+    const auto md = sm::moments<3>(sm::four_point, fd);
     REQUIRE(mf);
     for (int d = 0; d <= 3; ++d)
         for (int q = 0; q <= d; ++q) CHECK((*mf)(d - q, q) == static_cast<float>((*md)(d - q, q)));
-    CHECK(mf->get<1, 2>() == (*mf)(1, 2));
 
     // long double: computed in long double from the same double tables.
     std::vector<std::array<long double, 2>> pl;
     for (const auto& v : p) pl.push_back({v[0], v[1]});
-    const auto ml = sm::moments<sm::four_point, 3>(pl);
+    const auto ml = sm::moments<3>(sm::four_point, pl);
     REQUIRE(ml);
     CHECK(static_cast<double>((*ml)(2, 1)) == Approx((*expected)(2, 1)).epsilon(1e-14));
 }
@@ -148,8 +147,8 @@ TEST_CASE("moments: lower degrees are the leading moments of the higher ones") {
     const auto p = test::translated(test::random_star(rng, 12), 3, -2);
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        const auto high = sm::moments<scheme, scheme::max_degree>(p);
-        const auto low = sm::moments<scheme, 1>(p);
+        const auto high = sm::moments<scheme::max_degree>(tag, p);
+        const auto low = sm::moments<1>(tag, p);
         REQUIRE(high);
         REQUIRE(low);
         CHECK((*low)(0, 0) == (*high)(0, 0));
@@ -161,16 +160,15 @@ TEST_CASE("moments: lower degrees are the leading moments of the higher ones") {
 TEST_CASE("moments: status of empty, non-finite and overflowing input") {
     const std::vector<test::point> none;
     sm::for_each_scheme([&](auto tag) {
-        using scheme = decltype(tag);
-        const auto m = sm::moments<scheme, 2>(none);
+        const auto m = sm::moments<2>(tag, none);
         CHECK(m.status() == sm::status::no_points);
         CHECK_FALSE(m);
         CHECK((*m)(0, 0) == 0);
     });
     const sm::moment_set<double, 2> zeros;  // what a result that is not ok holds
     CHECK(zeros(0, 0) == 0);
-    CHECK(zeros.get<2, 0>() == 0);
-    CHECK(sm::moments<sm::chaikin, 1>(static_cast<const double*>(nullptr), 0).status() == sm::status::no_points);
+    CHECK(zeros(2, 0) == 0);
+    CHECK(sm::moments<1>(sm::chaikin, sm::interleaved(static_cast<const double*>(nullptr), 0)).status() == sm::status::no_points);
 
     const submoments_test::fp_traps_off traps_off;
     const double inf = std::numeric_limits<double>::infinity();
@@ -179,12 +177,11 @@ TEST_CASE("moments: status of empty, non-finite and overflowing input") {
         std::vector<test::point> p = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
         p[2][1] = bad;
         sm::for_each_scheme([&](auto tag) {
-            using scheme = decltype(tag);
-            CHECK(sm::moments<scheme, 2>(p).status() == sm::status::non_finite_input);
+            CHECK(sm::moments<2>(tag, p).status() == sm::status::non_finite_input);
         });
         std::vector<vec2> f = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
         f[0].x = static_cast<float>(bad);
-        CHECK(sm::moments<sm::cubic_bspline, 2>(f).status() == sm::status::non_finite_input);
+        CHECK(sm::moments<2>(sm::cubic_bspline, f).status() == sm::status::non_finite_input);
         // Many points: the reference point samples 64 of them, the check must see every one,
         // in every chunk, the last (partial) one included.
         std::mt19937_64 rng(7);
@@ -195,17 +192,17 @@ TEST_CASE("moments: status of empty, non-finite and overflowing input") {
             sm::for_each_scheme([&](auto tag) {
                 using scheme = decltype(tag);
                 CAPTURE(scheme::name, at);
-                CHECK(sm::moments<scheme, 2>(q).status() == sm::status::non_finite_input);
-                CHECK(sm::mass_properties<scheme>(q).status() == sm::status::non_finite_input);
+                CHECK(sm::moments<2>(tag, q).status() == sm::status::non_finite_input);
+                CHECK(sm::mass_properties(tag, q).status() == sm::status::non_finite_input);
             });
         }
     }
     // Finite coordinates whose moments do not fit: in double, and in float only at the end.
     const std::vector<test::point> huge = {{0, 0}, {1e200, 0}, {1e200, 1e200}, {0, 1e200}};
-    CHECK(sm::moments<sm::linear, 2>(huge).status() == sm::status::non_finite_input);
+    CHECK(sm::moments<2>(sm::linear, huge).status() == sm::status::non_finite_input);
     const std::vector<vec2> big = {{0, 0}, {1e20f, 0}, {1e20f, 1e20f}, {0, 1e20f}};
-    CHECK(sm::moments<sm::linear, 0>(big).status() == sm::status::non_finite_input);
-    CHECK(sm::moments<sm::linear, 0>(std::vector<vec2>{{0, 0}, {1e15f, 0}, {0, 1e15f}}).status() ==
+    CHECK(sm::moments<0>(sm::linear, big).status() == sm::status::non_finite_input);
+    CHECK(sm::moments<0>(sm::linear, std::vector<vec2>{{0, 0}, {1e15f, 0}, {0, 1e15f}}).status() ==
           sm::status::ok);
 }
 
@@ -215,7 +212,7 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         using scheme = decltype(tag);
         // One point: the curve is that point.
         const std::vector<test::point> one = {{3.5, -1.25}};
-        const auto m1 = sm::moments<scheme, 2>(one);
+        const auto m1 = sm::moments<2>(tag, one);
         REQUIRE(m1);
         for (int d = 0; d <= 2; ++d)
             for (int q = 0; q <= d; ++q) CHECK((*m1)(d - q, q) == 0);
@@ -223,7 +220,7 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
         // is empty); the computed ones are rounding noise of the size of the terms, at most
         // about eps * |coordinates|^(d + 2).
         const std::vector<test::point> two = {{1, 2}, {3, 5}};
-        const auto m2 = sm::moments<scheme, scheme::max_degree>(two);
+        const auto m2 = sm::moments<scheme::max_degree>(tag, two);
         REQUIRE(m2);
         double scale = 25;  // 5^2
         for (int d = 0; d <= scheme::max_degree; ++d, scale *= 5) {
@@ -233,11 +230,11 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
             }
         }
         const std::vector<std::array<float, 2>> two_f = {{1, 2}, {3, 5}};
-        const auto f2 = sm::moments<scheme, 2>(two_f);
+        const auto f2 = sm::moments<2>(tag, two_f);
         REQUIRE(f2);
         CHECK(std::fabs((*f2)(2, 0)) <= 1e-14f * 625);
 #if SUBMOMENTS_TEST_RATIONAL
-        const auto e2 = sm::moments<scheme, scheme::exact_max_degree>(test::to_rational(two));
+        const auto e2 = sm::moments<scheme::exact_max_degree>(tag, test::to_rational(two));
         for (int d = 0; d <= scheme::exact_max_degree; ++d)
             for (int q = 0; q <= d; ++q) CHECK((*e2)(d - q, q) == 0);
 #endif
@@ -246,8 +243,8 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
             const auto p = test::random_star(rng, n);
             auto twice = p;
             twice.insert(twice.end(), p.begin(), p.end());
-            const auto a = sm::moments<scheme, 2>(p);
-            const auto b = sm::moments<scheme, 2>(twice);
+            const auto a = sm::moments<2>(tag, p);
+            const auto b = sm::moments<2>(tag, twice);
             REQUIRE(a);
             REQUIRE(b);
             CHECK((*b)(0, 0) == Approx(2 * (*a)(0, 0)).epsilon(1e-13));
@@ -260,7 +257,7 @@ TEST_CASE("moments: n = 1, n = 2 and n < m are closed curves too") {
 TEST_CASE("moments: repeated points are allowed") {
     // The linear scheme on a polygon with doubled vertices is still that polygon.
     const std::vector<test::point> square = {{0, 0}, {0, 0}, {1, 0}, {1, 1}, {1, 1}, {1, 1}, {0, 1}};
-    const auto m = sm::moments<sm::linear, 2>(square);
+    const auto m = sm::moments<2>(sm::linear, square);
     REQUIRE(m);
     CHECK((*m)(0, 0) == Approx(1));
     CHECK((*m)(1, 0) == Approx(0.5));
@@ -358,8 +355,8 @@ TEST_CASE("moments: no heap allocation for float and double") {
     const std::size_t before = allocations;
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        sink += (*sm::moments<scheme, scheme::max_degree>(p))(0, 0);
-        sink += (*sm::moments<scheme, 2>(f))(0, 0);
+        sink += (*sm::moments<scheme::max_degree>(tag, p))(0, 0);
+        sink += (*sm::moments<2>(tag, f))(0, 0);
     });
     const std::size_t after = allocations;
     CHECK(after == before);
@@ -401,12 +398,12 @@ void measure(const std::vector<test::point>& curve, double dx, double dy, worst&
         p[i] = {static_cast<T>(curve[i][0] + dx), static_cast<T>(curve[i][1] + dy)};
         q[i] = {mpq_class(static_cast<double>(p[i][0])), mpq_class(static_cast<double>(p[i][1]))};
     }
-    const auto e = sm::moments<Scheme, 2>(q);
-    const auto raw = sm::moments<Scheme, 2>(p);
-    const auto area = sm::area<Scheme>(p);
-    const auto centroid = sm::centroid<Scheme>(p);
-    const auto m = sm::mass_properties<Scheme>(p);
-    const auto c = sm::central_moments<Scheme, 2>(p);
+    const auto e = sm::moments<2>(Scheme{}, q);
+    const auto raw = sm::moments<2>(Scheme{}, p);
+    const auto area = sm::area(Scheme{}, p);
+    const auto centroid = sm::centroid(Scheme{}, p);
+    const auto m = sm::mass_properties(Scheme{}, p);
+    const auto c = sm::central_moments<2>(Scheme{}, p);
     REQUIRE(raw);
     REQUIRE(area);
     REQUIRE(centroid);
@@ -429,7 +426,7 @@ void measure(const std::vector<test::point>& curve, double dx, double dy, worst&
         const T rounded = static_cast<T>(exact_center[i].get_d());  // double first: exact enough
         const double own = error(rounded, exact_center[i]);
         const std::size_t k = static_cast<std::size_t>(i);
-        for (T got : {(*centroid)[k], m->center[k], c->centroid[k]}) {
+        for (T got : {(*centroid)[k], m->center[k], c->center[k]}) {
             w.centroid = std::max(w.centroid, std::max(0.0, error(got, exact_center[i]) - own) / diameter);
         }
     }

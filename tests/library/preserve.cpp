@@ -47,9 +47,9 @@ edit drag(std::uint64_t seed, std::size_t n, std::size_t k, double dx, double dy
 /// Area, centroid and central second moments of `p`, exactly, rounded at the end.
 template <class Scheme>
 std::array<double, 6> exact_kept(const std::vector<point>& p) {
-    const auto m = sm::central_moments<Scheme, 2>(test::to_rational(p));
+    const auto m = sm::central_moments<2>(Scheme{}, test::to_rational(p));
     REQUIRE(m);
-    return {m->area.get_d(),      m->centroid[0].get_d(), m->centroid[1].get_d(),
+    return {m->area.get_d(),      m->center[0].get_d(), m->center[1].get_d(),
             (*m)(2, 0).get_d(), (*m)(1, 1).get_d(),     (*m)(0, 2).get_d()};
 }
 #endif
@@ -60,7 +60,7 @@ TEST_CASE("preserve_moments: the linear scheme keeps the polygon's area and cent
     const edit e = drag(81, 10, 3, 0.25, -0.1);
     sm::preserve_options o;
     o.pinned = {e.dragged};
-    const auto r = sm::preserve_moments<sm::linear>(e.before, e.after, sm::keep::area | sm::keep::centroid, o);
+    const auto r = sm::preserve_moments(sm::linear, e.before, e.after, sm::keep::area | sm::keep::centroid, o);
     REQUIRE(r);
     REQUIRE(r->size() == e.after.size());
     CHECK((*r)[e.dragged] == e.after[e.dragged]);
@@ -80,7 +80,7 @@ TEST_CASE("preserve_moments: every scheme keeps area, centroid and second moment
             sm::preserve_options o;
             o.pinned = {e.dragged};
             const auto what = sm::keep::area | sm::keep::centroid | sm::keep::second_moments;
-            const auto r = sm::preserve_moments<S>(e.before, e.after, what, o);
+            const auto r = sm::preserve_moments(S{}, e.before, e.after, what, o);
             INFO(S::name << " offset " << offset);
             REQUIRE(r);
             CHECK((*r)[e.dragged] == e.after[e.dragged]);
@@ -102,16 +102,16 @@ TEST_CASE("preserve_moments: every scheme keeps area, centroid and second moment
 #endif
 
 TEST_CASE("preserve_moments: the correction is the smallest to first order, weights and pins are honoured") {
-    using S = sm::four_point;
+    using S = sm::four_point_scheme;
     const edit e = drag(83, 16, 0, 0.02, 0.01);
     sm::preserve_options o;
     o.pinned = {e.dragged};
-    const auto r = sm::preserve_moments<S>(e.before, e.after, sm::keep::area | sm::keep::centroid, o);
+    const auto r = sm::preserve_moments(S{}, e.before, e.after, sm::keep::area | sm::keep::centroid, o);
     REQUIRE(r);
     // First-order optimality: the move d = r - after is a combination of the constraints'
     // gradients (those of M00, M10 - cx M00, M01 - cy M00 at the result) over the free points.
-    const auto g = sm::moment_gradient<S, 1>(*r);
-    const auto c = sm::centroid<S>(*r);
+    const auto g = sm::moment_gradient<1>(S{}, *r);
+    const auto c = sm::centroid(S{}, *r);
     REQUIRE(g);
     REQUIRE(c);
     std::vector<std::array<double, 3>> columns;  // per coordinate (x then y of each free point)
@@ -119,7 +119,7 @@ TEST_CASE("preserve_moments: the correction is the smallest to first order, weig
     for (std::size_t k = 0; k < r->size(); ++k) {
         if (k == e.dragged) continue;
         for (int axis = 0; axis < 2; ++axis) {
-            const auto& dm = axis == 0 ? g[k].dx : g[k].dy;
+            const auto& dm = axis == 0 ? (*g)[k].dx : (*g)[k].dy;
             columns.push_back({dm[0], dm[1] - (*c)[0] * dm[0], dm[2] - (*c)[1] * dm[0]});
             d.push_back((*r)[k][axis] - e.after[k][axis]);
         }
@@ -159,7 +159,7 @@ TEST_CASE("preserve_moments: the correction is the smallest to first order, weig
     sm::preserve_options heavy = o;
     heavy.weights.assign(e.after.size(), 1.0);
     heavy.weights[8] = 100;
-    const auto w = sm::preserve_moments<S>(e.before, e.after, sm::keep::area | sm::keep::centroid, heavy);
+    const auto w = sm::preserve_moments(S{}, e.before, e.after, sm::keep::area | sm::keep::centroid, heavy);
     REQUIRE(w);
     CHECK(distance((*w)[8], e.after[8]) < 0.1 * distance((*r)[8], e.after[8]));
 }
@@ -172,42 +172,42 @@ TEST_CASE("preserve_moments: float points, and what cannot be done") {
         before.push_back({static_cast<float>(e.before[k][0]), static_cast<float>(e.before[k][1])});
         after.push_back({static_cast<float>(e.after[k][0]), static_cast<float>(e.after[k][1])});
     }
-    const auto r = sm::preserve_moments<sm::chaikin>(before, after, sm::keep::area);
+    const auto r = sm::preserve_moments(sm::chaikin, before, after, sm::keep::area);
     REQUIRE(r);
-    const auto a0 = sm::area<sm::chaikin>(before);
-    const auto a1 = sm::area<sm::chaikin>(*r);
+    const auto a0 = sm::area(sm::chaikin, before);
+    const auto a1 = sm::area(sm::chaikin, *r);
     CHECK(std::fabs(*a1 - *a0) <= 1e-5f * std::fabs(*a0));
 
     const auto centroid_and_area = sm::keep::area | sm::keep::centroid;
     sm::preserve_options all;
     for (std::size_t k = 0; k < e.after.size(); ++k) all.pinned.push_back(k);
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, e.after, centroid_and_area, all).status() == sm::status::unreachable);
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, e.after, centroid_and_area, all).status() == sm::status::unreachable);
     sm::preserve_options out_of_range;
     out_of_range.pinned = {e.after.size()};
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, e.after, centroid_and_area, out_of_range).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, e.after, centroid_and_area, out_of_range).status() ==
           sm::status::unreachable);
     sm::preserve_options bad_weights;
     bad_weights.weights = {1.0, 2.0};
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, e.after, centroid_and_area, bad_weights).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, e.after, centroid_and_area, bad_weights).status() ==
           sm::status::unreachable);
     bad_weights.weights.assign(e.after.size(), 1.0);
     bad_weights.weights[1] = 0;
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, e.after, centroid_and_area, bad_weights).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, e.after, centroid_and_area, bad_weights).status() ==
           sm::status::unreachable);
-    CHECK(sm::preserve_moments<sm::chaikin>(std::vector<point>{}, e.after, centroid_and_area).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, std::vector<point>{}, e.after, centroid_and_area).status() ==
           sm::status::no_points);
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, std::vector<point>{}, centroid_and_area).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, std::vector<point>{}, centroid_and_area).status() ==
           sm::status::no_points);
-    CHECK(sm::preserve_moments<sm::chaikin>(test::slanted_collinear(), e.after, centroid_and_area).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, test::slanted_collinear(), e.after, centroid_and_area).status() ==
           sm::status::zero_area);
     const std::vector<point> flat = {{0, 0}, {1, 0}, {3, 0}};  // exactly no area: nothing to keep it relative to
-    CHECK(sm::preserve_moments<sm::chaikin>(flat, e.after, sm::keep::area).status() == sm::status::zero_area);
+    CHECK(sm::preserve_moments(sm::chaikin, flat, e.after, sm::keep::area).status() == sm::status::zero_area);
     auto nan = e.after;
     nan[3][0] = std::nan("");
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, nan, sm::keep::area).status() == sm::status::non_finite_input);
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, nan, sm::keep::area).status() == sm::status::non_finite_input);
     // A reversed curve cannot reach a positive area by small moves within the iterations.
     sm::preserve_options few;
     few.max_iterations = 3;
-    CHECK(sm::preserve_moments<sm::chaikin>(e.before, test::reversed(e.after), sm::keep::area, few).status() ==
+    CHECK(sm::preserve_moments(sm::chaikin, e.before, test::reversed(e.after), sm::keep::area, few).status() ==
           sm::status::not_converged);
 }

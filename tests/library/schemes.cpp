@@ -9,32 +9,32 @@
 namespace sm = submoments;
 
 TEST_CASE("schemes: tags carry the contract's names, supports, degrees and tensions") {
-    CHECK(sm::linear::name == "linear");
-    CHECK(sm::chaikin::name == "chaikin");
-    CHECK(sm::cubic_bspline::name == "cubic-bspline");
-    CHECK(sm::dual_three_point::name == "dual-three-point");
-    CHECK(sm::four_point::name == "four-point");
-    CHECK(sm::dual_c2_four_point::name == "dual-c2-four-point");
-    CHECK(sm::six_point::name == "six-point");
+    CHECK(sm::linear_scheme::name == "linear");
+    CHECK(sm::chaikin_scheme::name == "chaikin");
+    CHECK(sm::cubic_bspline_scheme::name == "cubic-bspline");
+    CHECK(sm::dual_three_point_scheme::name == "dual-three-point");
+    CHECK(sm::four_point_scheme::name == "four-point");
+    CHECK(sm::dual_c2_four_point_scheme::name == "dual-c2-four-point");
+    CHECK(sm::six_point_scheme::name == "six-point");
 
-    CHECK(sm::linear::support == 2);
-    CHECK(sm::chaikin::support == 3);
-    CHECK(sm::cubic_bspline::support == 4);
-    CHECK(sm::dual_three_point::support == 5);
-    CHECK(sm::four_point::support == 6);
-    CHECK(sm::dual_c2_four_point::support == 7);
-    CHECK(sm::six_point::support == 10);
+    CHECK(sm::linear_scheme::support == 2);
+    CHECK(sm::chaikin_scheme::support == 3);
+    CHECK(sm::cubic_bspline_scheme::support == 4);
+    CHECK(sm::dual_three_point_scheme::support == 5);
+    CHECK(sm::four_point_scheme::support == 6);
+    CHECK(sm::dual_c2_four_point_scheme::support == 7);
+    CHECK(sm::six_point_scheme::support == 10);
 
-    CHECK(sm::linear::tension.empty());
-    CHECK(sm::chaikin::tension.empty());
-    CHECK(sm::cubic_bspline::tension.empty());
-    CHECK(sm::dual_three_point::tension == "1/32");
-    CHECK(sm::four_point::tension == "1/16");
-    CHECK(sm::dual_c2_four_point::tension == "1/128");
-    CHECK(sm::six_point::tension == "1/96");
+    CHECK(sm::linear_scheme::tension.empty());
+    CHECK(sm::chaikin_scheme::tension.empty());
+    CHECK(sm::cubic_bspline_scheme::tension.empty());
+    CHECK(sm::dual_three_point_scheme::tension == "1/32");
+    CHECK(sm::four_point_scheme::tension == "1/16");
+    CHECK(sm::dual_c2_four_point_scheme::tension == "1/128");
+    CHECK(sm::six_point_scheme::tension == "1/96");
 
-    CHECK(sm::linear::max_degree >= 3);
-    CHECK(sm::six_point::max_degree >= 2);
+    CHECK(sm::linear_scheme::max_degree >= 3);
+    CHECK(sm::six_point_scheme::max_degree >= 2);
 }
 
 TEST_CASE("schemes: for_each_scheme visits the seven in the contract's order") {

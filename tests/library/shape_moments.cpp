@@ -68,7 +68,7 @@ TEST_CASE("shape_moments: Hu's invariants are Hu's formulas of the nu, every sch
         using scheme = decltype(tag);
         if constexpr (scheme::max_degree >= 3) {
             INFO(scheme::name);
-            const auto s = sm::shape_moments<scheme>(p);
+            const auto s = sm::shape_moments(tag, p);
             REQUIRE(s);
             const auto direct = hu_of_fields(*s);
             for (std::size_t k = 0; k < 7; ++k)
@@ -89,10 +89,10 @@ TEST_CASE("shape_moments: Hu's invariants do not change under rotation, translat
         using scheme = decltype(tag);
         if constexpr (scheme::max_degree >= 3) {
             INFO(scheme::name);
-            const auto s = sm::shape_moments<scheme>(p);
+            const auto s = sm::shape_moments(tag, p);
             REQUIRE(s);
             for (const double angle : {0.4, 2.5, -1.3}) {
-                const auto t = sm::shape_moments<scheme>(rotated(p, angle, 3.5, 1e3, -2e3));
+                const auto t = sm::shape_moments(tag, rotated(p, angle, 3.5, 1e3, -2e3));
                 REQUIRE(t);
                 CHECK(t->m00 == Approx(3.5 * 3.5 * s->m00).epsilon(1e-13));
                 for (std::size_t k = 0; k < 7; ++k) {
@@ -109,8 +109,8 @@ TEST_CASE("shape_moments: Hu's invariants do not change under rotation, translat
 TEST_CASE("shape_moments: positive area for either orientation, the same values") {
     std::mt19937_64 rng(93);
     const auto p = test::translated(test::random_star(rng, 9), -3, 5);
-    const auto a = sm::shape_moments<sm::cubic_bspline>(p);
-    const auto b = sm::shape_moments<sm::cubic_bspline>(test::reversed(p));
+    const auto a = sm::shape_moments(sm::cubic_bspline, p);
+    const auto b = sm::shape_moments(sm::cubic_bspline, test::reversed(p));
     REQUIRE(a);
     REQUIRE(b);
     CHECK(a->m00 > 0);
@@ -123,27 +123,27 @@ TEST_CASE("shape_moments: positive area for either orientation, the same values"
     for (std::size_t k = 0; k < 7; ++k)
         CHECK(b->hu[k] == Approx(a->hu[k]).epsilon(0).margin(1e-13 * hu_size(a->hu[0], k)));
     // The signed evaluators keep the sign.
-    CHECK((*sm::moments<sm::cubic_bspline, 0>(test::reversed(p)))(0, 0) == Approx(-a->m00).epsilon(1e-14));
+    CHECK((*sm::moments<0>(sm::cubic_bspline, test::reversed(p)))(0, 0) == Approx(-a->m00).epsilon(1e-14));
 }
 
 TEST_CASE("shape_moments: status as for central_moments, float and interleaved points") {
-    CHECK(sm::shape_moments<sm::chaikin>(std::vector<test::point>{}).status() == sm::status::no_points);
+    CHECK(sm::shape_moments(sm::chaikin, std::vector<test::point>{}).status() == sm::status::no_points);
     const std::vector<test::point> line = {{0, 1}, {1, 1}, {3, 1}, {2, 1}};
     sm::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
         if constexpr (scheme::max_degree >= 3) {
-            CHECK(sm::shape_moments<scheme>(line).status() == sm::status::zero_area);
-            CHECK(sm::shape_moments<scheme>(test::slanted_collinear()).status() == sm::status::zero_area);
+            CHECK(sm::shape_moments(tag, line).status() == sm::status::zero_area);
+            CHECK(sm::shape_moments(tag, test::slanted_collinear()).status() == sm::status::zero_area);
         }
     });
     {
         const submoments_test::fp_traps_off traps_off;
         const std::vector<test::point> bad = {{0, 0}, {1, 0}, {0, NAN}};
-        CHECK(sm::shape_moments<sm::four_point>(bad).status() == sm::status::non_finite_input);
+        CHECK(sm::shape_moments(sm::four_point, bad).status() == sm::status::non_finite_input);
     }
     // A 4 x 2 rectangle centred at (1, -1): OpenCV's values in closed form.
     const std::vector<float> xy = {-1, -2, 3, -2, 3, 0, -1, 0};
-    const auto f = sm::shape_moments<sm::linear>(xy.data(), 4);
+    const auto f = sm::shape_moments(sm::linear, sm::interleaved(xy.data(), 4));
     REQUIRE(f);
     CHECK(f->m00 == 8.0f);
     CHECK(f->m10 == Approx(8.0).epsilon(1e-6));
@@ -155,7 +155,7 @@ TEST_CASE("shape_moments: status as for central_moments, float and interleaved p
     CHECK(f->hu[0] == Approx((64.0 * 2 / 12 + 4.0 * 8 / 12) / 64).epsilon(1e-6));
     CHECK(f->hu[2] == Approx(0).margin(1e-7));
     const std::vector<std::array<long double, 2>> l = {{-1, -2}, {3, -2}, {3, 0}, {-1, 0}};
-    const auto ld = sm::shape_moments<sm::linear>(l);
+    const auto ld = sm::shape_moments(sm::linear, l);
     REQUIRE(ld);
     CHECK(static_cast<double>(ld->nu02) == Approx((4.0 * 8 / 12) / 64).epsilon(1e-15));
 }
@@ -166,8 +166,8 @@ TEST_CASE("shape_moments: no heap allocation for float and double") {
         sm::for_each_scheme([&](auto tag) {
             using scheme = decltype(tag);
             if constexpr (scheme::max_degree >= 3) {
-                sink += sm::shape_moments<scheme>(p)->hu[0];
-                sink += static_cast<double>(sm::shape_moments<scheme>(q)->nu30);
+                sink += sm::shape_moments(tag, p)->hu[0];
+                sink += static_cast<double>(sm::shape_moments(tag, q)->nu30);
             }
         });
     });
@@ -297,7 +297,7 @@ TEST_CASE("shape_moments: the linear scheme gives OpenCV's polygon moments exact
         for (int trial = 0; trial < 3; ++trial) {
             const auto p = test::random_rational_polygon(rng, n);
             for (const auto& curve : {p, test::reversed(p)}) {
-                const auto s = sm::shape_moments<sm::linear>(curve);
+                const auto s = sm::shape_moments(sm::linear, curve);
                 if (polygon_formulas(curve)[0] == 0) {
                     CHECK(s.status() == sm::status::zero_area);
                     continue;
@@ -315,7 +315,7 @@ TEST_CASE("shape_moments: the linear scheme gives OpenCV's polygon moments exact
 
 TEST_CASE("shape_moments: the cubic B-spline whale, exactly, either orientation") {
     for (const auto& curve : {whale, test::reversed(whale)}) {
-        const auto s = sm::shape_moments<sm::cubic_bspline>(curve);
+        const auto s = sm::shape_moments(sm::cubic_bspline, curve);
         REQUIRE(s);
         CHECK(s->m00 == q("8/9"));
         CHECK(s->m10 == q("125639/136080"));
@@ -328,7 +328,7 @@ TEST_CASE("shape_moments: the cubic B-spline whale, exactly, either orientation"
         CHECK(s->nu20 == s->mu20 / (s->m00 * s->m00));
         CHECK(s->nu02 == s->mu02 / (s->m00 * s->m00));
         // Third order against the library's own moments of degree 3 (signed, so flipped).
-        const auto c = sm::central_moments<sm::cubic_bspline, 3>(curve);
+        const auto c = sm::central_moments<3>(sm::cubic_bspline, curve);
         REQUIRE(c);
         const mpq_class sign = c->area < 0 ? -1 : 1;
         CHECK(s->mu30 == sign * (*c)(3, 0));
@@ -350,12 +350,12 @@ TEST_CASE("shape_moments: exact Hu invariants under a rational rotation, transla
         const auto check = [&](auto tag) {
             using scheme = decltype(tag);
             INFO(scheme::name << ", n = " << n);
-            const auto s = sm::shape_moments<scheme>(p);
+            const auto s = sm::shape_moments(tag, p);
             REQUIRE(s);
             // Rotation by (3/5, 4/5), then by it again scaled by 5/2 (a rotation and a scaling,
             // still rational), each translated.
-            const auto r = sm::shape_moments<scheme>(transformed(p, three_fifths, four_fifths, q("7/3"), q("-5/2")));
-            const auto t = sm::shape_moments<scheme>(transformed(p, mpq_class(3, 2), 2, -4, q("1/7")));
+            const auto r = sm::shape_moments(tag, transformed(p, three_fifths, four_fifths, q("7/3"), q("-5/2")));
+            const auto t = sm::shape_moments(tag, transformed(p, mpq_class(3, 2), 2, -4, q("1/7")));
             REQUIRE(r);
             REQUIRE(t);
             for (std::size_t k = 0; k < 7; ++k) {
@@ -365,7 +365,7 @@ TEST_CASE("shape_moments: exact Hu invariants under a rational rotation, transla
             CHECK(r->m00 == s->m00);
             CHECK(t->m00 == s->m00 * mpq_class(25, 4));
             // Translation and scaling alone leave every nu as it is.
-            const auto u = sm::shape_moments<scheme>(transformed(p, mpq_class(7, 3), 0, 11, -3));
+            const auto u = sm::shape_moments(tag, transformed(p, mpq_class(7, 3), 0, 11, -3));
             REQUIRE(u);
             CHECK(u->nu20 == s->nu20);
             CHECK(u->nu11 == s->nu11);
@@ -375,22 +375,22 @@ TEST_CASE("shape_moments: exact Hu invariants under a rational rotation, transla
             // A mirror image reverses the curve and negates the skew invariant only.
             std::vector<qpoint> mirrored;
             for (const auto& v : p) mirrored.push_back({-v[0], v[1]});
-            const auto m = sm::shape_moments<scheme>(mirrored);
+            const auto m = sm::shape_moments(tag, mirrored);
             REQUIRE(m);
             CHECK(m->m00 == s->m00);
             for (std::size_t k = 0; k < 6; ++k) CHECK(m->hu[k] == s->hu[k]);
             CHECK(m->hu[6] == -s->hu[6]);
         };
-        check(sm::linear{});
-        check(sm::chaikin{});
-        check(sm::cubic_bspline{});
+        check(sm::linear);
+        check(sm::chaikin);
+        check(sm::cubic_bspline);
     }
 }
 
 TEST_CASE("shape_moments: nu of order 3 are exact when m00 is the square of a rational") {
     // A triangle of area 9/4: m00^(5/2) = 243/32.
     const std::vector<qpoint> t = {{0, 0}, {3, 0}, {0, q("3/2")}};
-    const auto s = sm::shape_moments<sm::linear>(t);
+    const auto s = sm::shape_moments(sm::linear, t);
     REQUIRE(s);
     CHECK(s->m00 == q("9/4"));
     CHECK(s->mu30 != 0);
@@ -398,7 +398,7 @@ TEST_CASE("shape_moments: nu of order 3 are exact when m00 is the square of a ra
     CHECK(s->nu21 == s->mu21 * q("32/243"));
     CHECK(s->nu12 == s->mu12 * q("32/243"));
     CHECK(s->nu03 == s->mu03 * q("32/243"));
-    CHECK(sm::shape_moments<sm::linear>(std::vector<qpoint>{{0, 0}, {1, 1}, {2, 2}}).status() ==
+    CHECK(sm::shape_moments(sm::linear, std::vector<qpoint>{{0, 0}, {1, 1}, {2, 2}}).status() ==
           sm::status::zero_area);
 }
 
@@ -409,8 +409,8 @@ TEST_CASE("shape_moments: double agrees with the exact values far from the origi
         using scheme = decltype(tag);
         if constexpr (scheme::exact_max_degree >= 3) {  // rational points too
             INFO(scheme::name);
-            const auto d = sm::shape_moments<scheme>(p);
-            const auto e = sm::shape_moments<scheme>(test::to_rational(p));
+            const auto d = sm::shape_moments(tag, p);
+            const auto e = sm::shape_moments(tag, test::to_rational(p));
             REQUIRE(d);
             REQUIRE(e);
             const double spread = e->mu20.get_d() + e->mu02.get_d();

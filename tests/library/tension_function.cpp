@@ -1,6 +1,7 @@
 // tension_function.hpp: moments as rational functions of the tension, tied to the unit-square
 // areas of the paper's notes, to direct evaluation at tensions it was not fitted to, and to its
 // normal form.
+#include <submoments/custom.hpp>
 #include <submoments/tension_function.hpp>
 
 #include <catch2/catch.hpp>
@@ -61,33 +62,34 @@ TEST_CASE("tension_function: the unit-square areas of the notes, for the four fa
     for (const formula& f : notes) {
         INFO(f.family);
         const auto r = sm::moments_in_tension(f.family, unit_square, 0);
-        INFO(r.error);
+        INFO(r.message());
         REQUIRE(r);
-        require_equal(r.area, f.numerator, f.denominator);
+        require_equal(r->area, f.numerator, f.denominator);
     }
 }
 
 TEST_CASE("tension_function: the whale's first moments agree with direct evaluation at other tensions") {
     const auto r = sm::moments_in_tension("four-point", whale, 1);
-    INFO(r.error);
+    INFO(r.message());
     REQUIRE(r);
     // The built-in scheme at 1/16 and schemes solved at tensions it was not fitted to (only
     // integers are); 1/2 has no scheme, -1/6 and 1/3 are the paper's exhibits.
-    const auto built_in = sm::moments<sm::four_point, 1>(whale);
+    const auto built_in = sm::moments<1>(sm::four_point, whale);
     REQUIRE(built_in);
-    CHECK(r.area(frac(1, 16)) == (*built_in)(0, 0));
-    CHECK(r.m10(frac(1, 16)) == (*built_in)(1, 0));
-    CHECK(r.m01(frac(1, 16)) == (*built_in)(0, 1));
-    CHECK(r.area(frac(1, 16)) == frac(446389, 266112));  // the paper's value
+    CHECK(r->area(frac(1, 16)) == (*built_in)(0, 0));
+    CHECK(r->m10(frac(1, 16)) == (*built_in)(1, 0));
+    CHECK(r->m01(frac(1, 16)) == (*built_in)(0, 1));
+    CHECK(r->area(frac(1, 16)) == frac(446389, 266112));  // the paper's value
     for (const mpq_class& w : {frac(-1, 6), frac(1, 3), frac(3, 7), frac(-5, 8)}) {
         INFO("w = " << w.get_str());
-        const auto s = sm::solve_scheme(sm::family_mask("four-point", w), 1);
-        REQUIRE(s);
+        const auto s_solved = sm::solve_scheme(sm::family_mask("four-point", w), 1);
+        REQUIRE(s_solved);
+        const sm::custom_scheme& s = *s_solved;
         const auto m = sm::moments<1>(s, whale);
         REQUIRE(m);
-        CHECK(r.area(w) == (*m)(0, 0));
-        CHECK(r.m10(w) == (*m)(1, 0));
-        CHECK(r.m01(w) == (*m)(0, 1));
+        CHECK(r->area(w) == (*m)(0, 0));
+        CHECK(r->m10(w) == (*m)(1, 0));
+        CHECK(r->m01(w) == (*m)(0, 1));
     }
 }
 
@@ -96,35 +98,35 @@ TEST_CASE("tension_function: the unit square's first moments are half its area, 
         INFO(family);
         const auto r = sm::moments_in_tension(family, unit_square, 1);
         REQUIRE(r);
-        coefficients half_area = r.area.numerator;
+        coefficients half_area = r->area.numerator;
         for (auto& c : half_area) c /= 2;
-        require_equal(r.m10, half_area, r.area.denominator);
-        require_equal(r.m01, half_area, r.area.denominator);
+        require_equal(r->m10, half_area, r->area.denominator);
+        require_equal(r->m01, half_area, r->area.denominator);
     }
 }
 
 TEST_CASE("tension_function: the normal form and its text") {
     const auto dual = sm::moments_in_tension("dual-three-point", unit_square, 0);
     REQUIRE(dual);
-    CHECK(dual.area.to_string() == "(50 + 1003 w + 8568 w^2 + 42048 w^3 + 96768 w^4) / (60 + 90 w + 2160 w^2)");
-    CHECK(dual.area.to_string("t").find("2160 t^2") != std::string::npos);
+    CHECK(dual->area.to_string() == "(50 + 1003 w + 8568 w^2 + 42048 w^3 + 96768 w^4) / (60 + 90 w + 2160 w^2)");
+    CHECK(dual->area.to_string("t").find("2160 t^2") != std::string::npos);
     // The notes write the six-point denominator with a negative constant term; the normal
     // form has it positive, and integer coefficients without a common factor.
     const auto six = sm::moments_in_tension("six-point", unit_square, 0);
     REQUIRE(six);
-    CHECK(sgn(six.area.denominator[0]) > 0);
+    CHECK(sgn(six->area.denominator[0]) > 0);
     mpz_class common = 0;
-    for (const auto* p : {&six.area.numerator, &six.area.denominator})
+    for (const auto* p : {&six->area.numerator, &six->area.denominator})
         for (const mpq_class& c : *p) {
             CHECK(c.get_den() == 1);
             mpz_gcd(common.get_mpz_t(), common.get_mpz_t(), c.get_num_mpz_t());
         }
     CHECK(common == 1);
-    CHECK(six.area(0) == frac(14272, 10395));  // the notes: the four-point scheme at 1/16
+    CHECK(six->area(0) == frac(14272, 10395));  // the notes: the four-point scheme at 1/16
     // The linear scheme's square (four-point at 0) is the square: 1 = 3 / 3.
     const auto four = sm::moments_in_tension("four-point", unit_square, 0);
     REQUIRE(four);
-    CHECK(four.area(0) == 1);
+    CHECK(four->area(0) == 1);
     // Constant functions print without a denominator.
     sm::rational_function constant;
     constant.numerator = {frac(-5, 1)};
@@ -135,15 +137,18 @@ TEST_CASE("tension_function: the normal form and its text") {
 TEST_CASE("tension_function: what it cannot do is an error, not an answer") {
     const auto unknown = sm::moments_in_tension("chaikin", unit_square, 0);
     CHECK(!unknown);
-    CHECK(unknown.error == "unknown family \"chaikin\"");
+    CHECK(unknown.status() == sm::status::no_scheme);
+    CHECK(unknown.message() == "unknown family \"chaikin\"");
     // The dual C2 four-point area has degrees 8 and 6: a bound of 10 is not enough.
     const auto bounded = sm::moments_in_tension("dual-c2-four-point", unit_square, 0, 10);
     CHECK(!bounded);
-    CHECK(bounded.error.find("at most 10 fits the area under dual-c2-four-point") != std::string::npos);
+    CHECK(bounded.status() == sm::status::not_converged);
+    CHECK(std::string(bounded.message()).find("at most 10 fits the area under dual-c2-four-point") != std::string::npos);
     const std::vector<qpoint> none;
     const auto empty = sm::moments_in_tension("four-point", none, 0);
     CHECK(!empty);
-    CHECK(empty.error.find(sm::describe(sm::status::no_points)) != std::string::npos);
+    CHECK(empty.status() == sm::status::no_points);
+    CHECK(std::string(empty.message()).find(sm::describe(sm::status::no_points)) != std::string::npos);
 }
 
 TEST_CASE("tension_function: times per family (printed)") {
@@ -155,9 +160,9 @@ TEST_CASE("tension_function: times per family (printed)") {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             REQUIRE(r);
             WARN(std::string(family.name) << ", " << (curve == &whale ? "whale" : "unit square")
-                                          << ": area, M10, M01 in " << seconds << " s from " << r.tensions
-                                          << " tensions; M10 has degrees " << r.m10.numerator.size() - 1 << " / "
-                                          << r.m10.denominator.size() - 1);
+                                          << ": area, M10, M01 in " << seconds << " s from " << r->tensions
+                                          << " tensions; M10 has degrees " << r->m10.numerator.size() - 1 << " / "
+                                          << r->m10.denominator.size() - 1);
         }
     }
 }

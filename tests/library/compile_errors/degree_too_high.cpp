@@ -6,5 +6,5 @@
 
 int main() {
     const std::vector<std::array<double, 2>> points = {{0, 0}, {1, 0}, {0, 1}};
-    return submoments::moments<submoments::six_point, submoments::six_point::max_degree + 1>(points) ? 0 : 1;
+    return submoments::moments<submoments::six_point_scheme::max_degree + 1>(submoments::six_point, points) ? 0 : 1;
 }

@@ -5,9 +5,9 @@
 #include <array>
 #include <vector>
 
-static_assert(submoments::six_point::exact_max_degree < submoments::six_point::max_degree);
+static_assert(submoments::six_point_scheme::exact_max_degree < submoments::six_point_scheme::max_degree);
 
 int main() {
     const std::vector<std::array<mpq_class, 2>> points = {{0, 0}, {1, 0}, {0, 1}};
-    return submoments::moments<submoments::six_point, submoments::six_point::exact_max_degree + 1>(points) ? 0 : 1;
+    return submoments::moments<submoments::six_point_scheme::exact_max_degree + 1>(submoments::six_point, points) ? 0 : 1;
 }

@@ -7,5 +7,5 @@
 
 int main() {
     const std::vector<std::array<mpq_class, 2>> points = {{0, 0}, {1, 0}, {0, 1}};
-    return submoments::shape_moments<submoments::six_point>(points) ? 0 : 1;
+    return submoments::shape_moments(submoments::six_point, points) ? 0 : 1;
 }

@@ -6,5 +6,5 @@
 
 int main() {
     const std::vector<std::array<int, 2>> points = {{0, 0}, {1, 0}, {0, 1}};
-    return submoments::area<submoments::chaikin>(points) ? 0 : 1;
+    return submoments::area(submoments::chaikin, points) ? 0 : 1;
 }

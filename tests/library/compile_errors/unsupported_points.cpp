@@ -5,5 +5,5 @@
 
 int main() {
     const std::vector<double> xy = {0, 0, 1, 0, 0, 1};
-    return submoments::area<submoments::chaikin>(xy) ? 0 : 1;
+    return submoments::area(submoments::chaikin, xy) ? 0 : 1;
 }

@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(submoments_compiled_consumer LANGUAGES CXX)
 
-find_package(submoments 0.2 CONFIG REQUIRED COMPONENTS compiled)
+find_package(submoments 1.0 CONFIG REQUIRED COMPONENTS compiled)
 
 add_executable(compiled_consumer main.cpp headers.cpp)
 target_link_libraries(compiled_consumer PRIVATE submoments::compiled)

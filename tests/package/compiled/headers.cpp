@@ -16,7 +16,7 @@ std::array<double, 4> header_only_mass(int scheme, const points& p) {
     int i = 0;
     submoments::for_each_scheme([&](auto tag) {
         if (i++ != scheme) return;
-        const auto m = submoments::mass_properties<decltype(tag)>(p);
+        const auto m = submoments::mass_properties(decltype(tag){}, p);
         if (m) out = {m->mass, m->center[0], m->center[1], m->rotational_inertia};
     });
     return out;

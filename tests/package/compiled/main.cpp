@@ -38,7 +38,7 @@ int main() {
     int i = 0;
     submoments::for_each_scheme([&](auto tag) {
         using scheme = decltype(tag);
-        const auto m = submoments::mass_properties<scheme>(p);
+        const auto m = submoments::mass_properties(tag, p);
         const auto h = header_only_mass(i++, p);
         const char* name = scheme::name.data();
         check(static_cast<bool>(m), "compiled mass_properties ok", name);
@@ -54,7 +54,7 @@ int main() {
         const auto& b = p[(k + 1) % p.size()];
         twice_area += (a[0] - 1000) * (b[1] + 500) - (b[0] - 1000) * (a[1] + 500);
     }
-    const auto polygon = submoments::area<submoments::linear>(p);
+    const auto polygon = submoments::area(submoments::linear, p);
     check(polygon && close(*polygon, twice_area / 2), "linear area = shoelace");
 
     if (failures == 0) std::printf("compiled mode: all checks passed\n");

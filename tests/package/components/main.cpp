@@ -10,7 +10,7 @@ int main() {
     // The paper's whale under the cubic B-spline scheme has area 8/9.
     const std::vector<std::array<mpq_class, 2>> whale = {
         {0, 0}, {2, 0}, {2, 1}, {mpq_class(1, 3), mpq_class(1, 4)}, {0, 1}};
-    const auto a = submoments::area<submoments::cubic_bspline>(whale);
+    const auto a = submoments::area(submoments::cubic_bspline, whale);
     if (!a || *a != mpq_class(8, 9)) {
         std::printf("FAILED: exact area\n");
         ++failures;
@@ -18,7 +18,7 @@ int main() {
     Eigen::Matrix2Xd square(2, 4);
     square << 0, 1, 1, 0,
               0, 0, 1, 1;
-    const auto s = submoments::area<submoments::linear>(square);
+    const auto s = submoments::area(submoments::linear, square);
     if (!s || *s != 1.0) {
         std::printf("FAILED: Eigen area\n");
         ++failures;

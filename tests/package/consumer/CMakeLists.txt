@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(submoments_consumer LANGUAGES CXX)
 
-find_package(submoments 0.1 CONFIG REQUIRED)
+find_package(submoments 1.0 CONFIG REQUIRED)
 if(TARGET submoments::rational OR TARGET submoments::eigen OR TARGET submoments::generate
    OR TARGET submoments::compiled)
   message(FATAL_ERROR "optional components must only appear when asked for")

@@ -53,7 +53,7 @@ int main() {
     std::vector<std::array<mpq_class, 2>> exact_curve;
     for (const auto& p : curve) exact_curve.push_back({mpq_class(p[0]), mpq_class(p[1])});
 
-    using tenth = my::schemes::four_point_tenth;
+    using tenth = my::schemes::four_point_tenth_scheme;
     check(tenth::name == "four-point-tenth", "four_point_tenth::name");
     check(tenth::tension == "1/10", "four_point_tenth::tension");
     check(tenth::support == 6, "four_point_tenth::support");
@@ -61,27 +61,27 @@ int main() {
 
     const auto solved = submoments::solve_scheme(submoments::family_mask("four-point", mpq_class(1, 10)), 2);
     check(static_cast<bool>(solved), "the run-time solver solves four-point at 1/10");
-    const auto exact_tenth = submoments::moments<tenth, 2>(exact_curve);
-    check(equal_exactly(exact_tenth, submoments::moments<2>(solved, exact_curve)),
+    const auto exact_tenth = submoments::moments<2>(tenth{}, exact_curve);
+    check(equal_exactly(exact_tenth, submoments::moments<2>(*solved, exact_curve)),
           "four_point_tenth: exact moments equal the run-time solver's");
-    check(close(submoments::moments<tenth, 2>(curve), exact_tenth),
+    check(close(submoments::moments<2>(tenth{}, curve), exact_tenth),
           "four_point_tenth: double moments within 1e-14 of the exact ones");
 
-    using chaikin = submoments_schemes::my_chaikin;
+    using chaikin = submoments_schemes::my_chaikin_scheme;
     check(chaikin::name == "my_chaikin", "my_chaikin::name");
     check(chaikin::tension.empty(), "my_chaikin::tension");
     check(chaikin::support == 3, "my_chaikin::support");
     check(chaikin::max_degree == 3, "my_chaikin::max_degree");
     check(chaikin::exact_max_degree == 2, "my_chaikin::exact_max_degree (EXACT_DEGREE 2)");
 
-    const auto exact_chaikin = submoments::moments<chaikin, 2>(exact_curve);
-    check(equal_exactly(exact_chaikin, submoments::moments<submoments::chaikin, 2>(exact_curve)),
+    const auto exact_chaikin = submoments::moments<2>(chaikin{}, exact_curve);
+    check(equal_exactly(exact_chaikin, submoments::moments<2>(submoments::chaikin, exact_curve)),
           "my_chaikin: exact moments equal submoments::chaikin's");
-    check(close(submoments::moments<chaikin, 2>(curve), exact_chaikin),
+    check(close(submoments::moments<2>(chaikin{}, curve), exact_chaikin),
           "my_chaikin: double moments within 1e-14 of the exact ones");
-    check(close(submoments::moments<chaikin, 3>(curve), submoments::moments<submoments::chaikin, 3>(exact_curve), 3),
+    check(close(submoments::moments<3>(chaikin{}, curve), submoments::moments<3>(submoments::chaikin, exact_curve), 3),
           "my_chaikin: double moments of degree 3 (beyond its exact table) within 1e-14 of the exact ones");
-    const auto mass = submoments::mass_properties<chaikin>(curve);
+    const auto mass = submoments::mass_properties(submoments_schemes::my_chaikin, curve);
     check(mass && mass->mass > 0, "my_chaikin: mass_properties");
 
     if (failures == 0) std::printf("schemes: all checks passed\n");

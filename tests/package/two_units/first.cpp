@@ -1,6 +1,6 @@
 #include "units.hpp"
 
 std::vector<unit_result> evaluate_in_first() {
-    return {evaluate_whale<submoments::linear>(), evaluate_whale<submoments::chaikin>(),
-            evaluate_whale<submoments::cubic_bspline>()};
+    return {evaluate_whale<submoments::linear_scheme>(), evaluate_whale<submoments::chaikin_scheme>(),
+            evaluate_whale<submoments::cubic_bspline_scheme>()};
 }

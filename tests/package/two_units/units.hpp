@@ -27,10 +27,10 @@ unit_result evaluate_whale() {
         {0, 0}, {2, 0}, {2, 1}, {mpq_class(1, 3), mpq_class(1, 4)}, {0, 1}};
     unit_result r;
     r.scheme = std::string(Scheme::name);
-    const auto a = submoments::area<Scheme>(exact);
-    const auto m = submoments::mass_properties<Scheme>(whale);
-    const auto c = submoments::central_moments<Scheme, 2>(whale);
-    const auto e = submoments::central_moments<Scheme, 2>(exact);
+    const auto a = submoments::area(Scheme{}, exact);
+    const auto m = submoments::mass_properties(Scheme{}, whale);
+    const auto c = submoments::central_moments<2>(Scheme{}, whale);
+    const auto e = submoments::central_moments<2>(Scheme{}, exact);
     r.exact_area = a ? *a : mpq_class(-1);
     r.area = m ? m->mass : -1;
     r.mu20 = c ? (*c)(2, 0) : -1;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -92,7 +93,7 @@ result<Moments> tension_functions(std::string_view family, const Points& points,
         }
         x.push_back(w);
         y[0].push_back(m.m[0]);
-        if (count == 3) {
+        if constexpr (std::extent_v<decltype(m.m)> >= 3) {  // degree 1: M10 and M01 too
             y[1].push_back(m.m[moment_index(1, 0)]);
             y[2].push_back(m.m[moment_index(0, 1)]);
         }
