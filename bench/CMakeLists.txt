@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The benchmark program: one executable, every contender in its own file that registers itself.
 # Run it through the `ratios` script beside this file, which also prints the table of ratios.
 find_package(benchmark REQUIRED)

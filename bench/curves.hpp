@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Smooth random test curves: an ellipse with a random Fourier perturbation of its radius,
 // sampled at n equally spaced angles, counter-clockwise. Deterministic: the same n gives the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: the exact evaluators, submoments::moments<Scheme, D> on mpq_class coordinates
 // (the double curve converted exactly), for the small sizes.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: the floor (polygon mass and shoelace area of the control polygon).
 
 #include "curves.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The floor: what the control polygon itself costs. polygon_mass follows the triangle-fan
 // formula of Box2D's b2ComputePolygonMass (reference point = first vertex, to limit round-off),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // "What a user would do without the library": subdivide the control polygon k times with the
 // scheme's mask, then take the polygon mass of the result.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reference values for the error columns: the tables contracted in long double (64-bit
 // significand), and mass properties derived from raw moments.

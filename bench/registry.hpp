@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared by the contenders: benchmark names and registration.
 // Names read "contender/key:value/...", e.g. "moments/scheme:chaikin/D:2/T:double/n:4096";

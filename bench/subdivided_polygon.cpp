@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: subdivide the control polygon k times, then take the polygon mass, for the
 // smallest k whose result is within a given relative error of the exact mass properties.
 // The counters report k and the error reached.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: schemes solved at run time (custom.hpp), each built-in scheme's mask solved when
 // the program starts and evaluated with the run-time table kernel, beside the generated tag of
 // the same scheme (submoments_mass.cpp): rows "custom_mass_properties/scheme:NAME/...".

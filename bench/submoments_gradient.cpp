@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: submoments::moment_gradient<Scheme, 2> into a caller's buffer (no allocation after
 // the first run), against moments<Scheme, 2> of the same points (bench/ratios prints the ratio).
 

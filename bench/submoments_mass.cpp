@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: submoments::mass_properties (all moments through degree 2, then the b2MassData
 // quantities, central moments and principal axes). The counter "err" is its error against the
 // long double reference, in the measure of the subdivided-polygon contender.

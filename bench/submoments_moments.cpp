@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Contender: submoments::moments<Scheme, D> for every scheme and every degree its tables hold.
 
 #include <submoments/submoments.hpp>

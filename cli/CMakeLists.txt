@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The submoments command. Needs GMP (gmpxx) for --exact. A tool of the source tree: not installed.
 if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "The submoments command needs GMP with C++ support (Debian: libgmp-dev), "

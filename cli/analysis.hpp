@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the command reports for one scheme, built in or solved at run time: the library's raw
 // and central moments at the degree asked for, kept both as exact text (in --exact mode) and

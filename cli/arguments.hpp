@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The words of a command line, read the same way by the command and its subcommands: options
 // ("--name value", "--name=value", "-h") and at most one operand, the point file (any word not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What every part of the command reports on: the exit statuses, and the one-line message on
 // standard error that comes with status 2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `submoments edit`: a moment-preserving edit. Control points are dragged to new places, and
 // preserve_moments (preserve.hpp) moves the others as little as possible so that the area, the

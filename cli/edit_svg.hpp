@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The picture of a moment-preserving edit: the curve before (faint, dashed) and after (solid)
 // the drag, the dragged points with an arrow from where they were, the centroids and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The submoments command: moments of the region bounded by closed subdivision curves (a built-in
 // scheme, a family at another tension, or a mask of your own), read from a point file, printed
 // as a table or JSON, optionally drawn as SVG. `submoments trace ...` is the subcommand of

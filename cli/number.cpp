@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "number.hpp"
 
 #include <submoments/detail/exact/nearest_double.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Numbers as they appear in a point file: integers, decimals and fractions,
 // read exactly into rationals. The double path rounds the exact value once.

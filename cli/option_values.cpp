@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "option_values.hpp"
 
 #include "number.hpp"

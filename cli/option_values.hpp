@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Values given on the command line: numbers (--tension W, --mask a0,..,am), written as in the
 // point files, with one-line messages that name the option; the names of the schemes and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The two output formats: a readable table per scheme, or one JSON object per line.
 

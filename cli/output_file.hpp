@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing what the command made: a file (the --svg picture) or standard output.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading control points: one point per line, two numbers separated by white
 // space or a comma; blank lines and lines starting with '#' are skipped. A line holding only

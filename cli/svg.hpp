@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The picture: per scheme, the control polygons, the limit curves filling the region they
 // bound together, the centroid, the principal axes and the ellipse of equal inertia, with a

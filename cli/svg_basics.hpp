@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the pictures share: the colours, numbers and text as SVG writes them, the map from the
 // plane to the screen, the start of a document, and the points drawn for a limit curve.

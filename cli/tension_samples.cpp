@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "tension_samples.hpp"
 
 namespace submoments_cli {

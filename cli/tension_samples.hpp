@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The tensions at which a trace samples its range: one near each of n equally spaced points
 // strictly inside it, the fraction with the smallest denominator within half a step. Small

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The computation of `submoments trace`: at each tension the family's scheme is solved (to
 // degree 1, for the centroid) and the curve's area and centroid evaluated; in double, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "trace_command.hpp"
 
 #include "command_status.hpp"

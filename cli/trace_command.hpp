@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `submoments trace`: how the area and the centroid of a curve move with the tension of a
 // family of schemes (a table, JSON lines, the paper's figure as SVG), or the moments as exact

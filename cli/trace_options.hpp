@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The options of `submoments trace`: which family, which tensions (a range sampled strictly
 // inside, exhibits), which of them count as valid, and what to print or draw. A family's

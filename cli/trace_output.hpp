@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What `submoments trace` prints: per tension a row of a table or one JSON object per line;
 // with --symbolic, the moments as functions of the tension.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "trace_svg.hpp"
 
 #include "svg_basics.hpp"

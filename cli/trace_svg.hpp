@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The picture of a trace, as in the paper's figures: the path of the centroid as the tension
 // runs through the range, thick where the tension is valid, the exhibits marked on it and each

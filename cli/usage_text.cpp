@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "usage_text.hpp"
 
 namespace submoments_cli {

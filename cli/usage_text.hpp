@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The layout of the usage texts: options in a column of their own, descriptions wrapped.
 

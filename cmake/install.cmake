@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Installation and the CMake package:
 #   find_package(submoments CONFIG REQUIRED [COMPONENTS rational eigen generator compiled])
 # gives submoments::submoments (headers, standard library only), the function

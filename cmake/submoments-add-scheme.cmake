@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # submoments_add_scheme: a scheme of your own, generated when the target builds.
 #
 #   submoments_add_scheme(TARGET tgt NAME name

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The table generator: a thin front end over the library's exact solver (solver/*.hpp), on GMP.
 # Installed with the package as its component "generator" (the imported target
 # submoments::generate), for submoments_add_scheme.

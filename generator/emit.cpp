@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "emit.hpp"
 
 #include <submoments/detail/exact/nearest_double.hpp>

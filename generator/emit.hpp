@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing a solved scheme as C++ headers: data only, no code.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // submoments-generate: solves the moment forms of subdivision schemes exactly (with the
 // library's solver, solver/scheme.hpp), verifies them exactly, and writes them as C++ headers.
 

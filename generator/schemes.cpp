@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "schemes.hpp"
 
 #include <submoments/masks.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The built-in schemes: the one list the library, the command, the benchmarks and the tests
 // take their schemes from, through the registry the generator writes (tables/builtin.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The compiled mode's chunk kernels (moments, gradients, run-time schemes) for the avx512
 // instruction set (detail/compiled/moment_kernels.hpp), on the builds that dispatch to it.
 #include <submoments/detail/kernels/dispatch.hpp>

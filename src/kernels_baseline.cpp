@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The compiled mode's chunk kernels (moments, gradients, run-time schemes) for the baseline
 // instruction set (detail/compiled/moment_kernels.hpp).
 #define SUBMOMENTS_DETAIL_KERNEL_INSTANTIATION template

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The test suite. Every test executable links submoments_test_main, whose main
 # traps floating-point exceptions (invalid, divide by zero, overflow).
 find_package(Catch2 2 REQUIRED)
@@ -13,6 +14,9 @@ function(submoments_strict_warnings target)
 endfunction()
 
 include(Catch)
+
+add_test(NAME "license: every source file names its license (SPDX)"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/license_lines.cmake)
 
 foreach(_part tables library cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "detail/reason_storage.hpp"
+
 namespace submoments {
 
 /// The outcome of a call.
@@ -84,24 +86,6 @@ constexpr const char* describe(status s) {
     }
     return "unknown status";
 }
-
-namespace detail {
-
-/// Whether result<V> carries a sentence of its own besides the status: true for the values of
-/// calls whose failures only a sentence explains (the solver's, a mesh's), which allocate
-/// anyway; false for the evaluators of curves, whose results stay small and allocation-free.
-/// Specialised in the headers that declare such values.
-template <class V>
-struct carries_reason : std::false_type {};
-
-/// The storage of that sentence: nothing when V carries none. The other case, with a
-/// std::string, is in detail/reason.hpp.
-template <bool Carries>
-struct reason_storage {
-    std::string_view reason() const { return {}; }
-};
-
-}  // namespace detail
 
 /// A value together with the status of the call that made it, like std::optional but saying
 /// why. Every call of submoments that can fail returns one.

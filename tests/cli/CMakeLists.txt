@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the submoments command: unit tests of its parser (Catch2) and tests that run the
 # executable (a Python 3 script, standard library only).
 if(NOT TARGET submoments-cli)

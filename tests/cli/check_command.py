@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Runs the submoments command and checks what it prints (Python 3, standard library only).
 
 usage: check_command.py CHECK COMMAND EXAMPLES_DIR WORK_DIR

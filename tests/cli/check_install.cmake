@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The command is a tool of the source tree, not part of the installed package: a tree that
 # is only configured (headers only: without the compiled kernels, which would need a build)
 # installs, and installs no executable.

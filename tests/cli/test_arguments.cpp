@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // argument_reader: how the command and its subcommands split their words into options, their
 // values and the point file.
 #include "arguments.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_number reads integers, decimals and fractions exactly; to_double rounds once.
 #include "number.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_option_number(s): --tension and --mask read numbers as the point files do, and their
 // messages name the option; the scheme and family names that --scheme takes.
 #include "option_values.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_points: the point-file format and its one-line error messages.
 #include "points.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_trace_options: the options of `submoments trace`, the families' defaults (the paper's
 // figures) and the messages for what does not fit.
 #include "trace_options.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets (libFuzzer, Clang): the command's point reader and the library's entry points,
 # under AddressSanitizer and UndefinedBehaviorSanitizer. Each runs from the seed corpus in
 # corpus/ for SUBMOMENTS_FUZZ_SECONDS as a test (label fuzz); a finding fails it and leaves the

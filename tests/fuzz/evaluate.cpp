@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the library's entry points on any coordinates. The first byte picks the scheme,
 // the point type (float or double) and the call; the rest are the coordinates' bytes, so every
 // double or float is reachable: subnormals, ±0, NaN, infinities, 1e300. Invariants (abort on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the command's reader of control points, on any bytes. Invariants: no crash or
 // undefined behaviour (ASan, UBSan); a successful parse has points, one line number each, in
 // increasing order, and curves of at least one point each that hold them all; a failure has a

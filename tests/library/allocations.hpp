@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Counting heap allocations: moments.cpp replaces the global operator new to count them.
 

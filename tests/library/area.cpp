@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/area.hpp>
 #include <submoments/moments.hpp>
 

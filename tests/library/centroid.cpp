@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/centroid.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test curves and independent reference computations: random curves, the polygon formulas,
 // and exact integration of polynomial curve segments. Nothing here uses the library.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // custom.hpp: schemes solved at run time, tied to what is known independently of the solver:
 // the unit-square areas of the paper's notes as functions of the tension, the special tensions
 // at which a family is another scheme, direct integration of the quartic B-spline's polynomial

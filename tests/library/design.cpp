@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // design.hpp: the moments of an affine image from the moments alone equal, exactly, the moments
 // of the mapped control points (subdivision commutes with affine maps), for every scheme and maps
 // of both orientations; prescribed centroids and areas are met exactly with mpq_class, and an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The double tables at every degree, against what defines the forms and not against the exact
 // tables (which may stop at a lower degree: six_point's at 2): the unit-square calibration,
 // invariance under one subdivision step, and the limit of the subdivided polygons.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // extrusion.hpp: prisms against the formulas of a solid box, rotated boxes, and the
 // parallel-axis theorem on the raw volume moments.
 #include <submoments/extrusion.hpp>

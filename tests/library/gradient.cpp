@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // gradient.hpp: the derivatives of the moments in the control points, against exact identities
 // of the moments (homogeneity in x and in y, translation), against exact directional
 // derivatives of the moments along a line (a polynomial in t, differentiated by a stencil that

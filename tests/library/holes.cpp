@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Several curves at once: an outer curve and its holes, summed with their winding, checked
 // against the sum of the curves evaluated one by one and against exact polygon areas.
 #include <submoments/submoments.hpp>

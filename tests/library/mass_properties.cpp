@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/mass_properties.hpp>
 
 #include <submoments/central_moments.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // preserve.hpp: after a dragged control point, the corrected curve has the reference's area,
 // centroid and central second moments — checked with the polygon formulas (linear scheme) and
 // with the exact rational moments of the corrected points (every scheme), not with the double

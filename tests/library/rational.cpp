@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/rational.hpp>
 
 #include <catch2/catch.hpp>

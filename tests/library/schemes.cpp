@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/schemes.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shape_moments.hpp: OpenCV's moments and Hu's invariants, against the polygon formulas of
 // OpenCV's contour moments (Green's theorem on each edge), Hu's formulas evaluated here, and
 // the paper's whale.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/status.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include <submoments/subdivide.hpp>
 
 #include <submoments/moments.hpp>

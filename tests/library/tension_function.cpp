@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tension_function.hpp: moments as rational functions of the tension, tied to the unit-square
 // areas of the paper's notes, to direct evaluation at tensions it was not fitted to, and to its
 // normal form.

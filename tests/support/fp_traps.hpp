@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Floating-point exception traps for the tests (glibc's feenableexcept).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The test main: Catch2, with floating-point exceptions trapping so that an
 // accidental NaN, division by zero or overflow fails the test that made it.
 #define CATCH_CONFIG_RUNNER

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the generated tables: exact arithmetic on the data alone, with GMP.
 if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "the table tests need GMP with C++ support (Debian: libgmp-dev)")

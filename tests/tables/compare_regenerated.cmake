@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Regenerates every table into OUT (and the tests' tensors into OUT/tensors) and compares each
 # file with the checked-in one in CHECKED_IN and CHECKED_IN_TENSORS.
 file(REMOVE_RECURSE "${OUT}")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Runs the generator on MASK and expects exit status 1, EXPECTED in its message, and no table.
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")

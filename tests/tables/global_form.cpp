@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The global forms that the evaluators contract, against the per-facet tensors they
 // were derived from, and the double tables against the exact ones.
 

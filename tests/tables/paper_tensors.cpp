@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The generated per-facet tensors against the values printed in the paper, in the
 // paper's gauge. Slices are written as printed: 1-based, A_{..,k,l} is the matrix over
 // (i_1, i_2) with the trailing indices fixed; the d = 0 matrices are printed transposed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "table_access.hpp"
 
 #include <submoments/detail/exact/exact_contract.hpp>

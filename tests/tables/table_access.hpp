@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Uniform access to the three generated headers of every scheme, for the table tests.
 // Only reads the data; every check lives in the tests.

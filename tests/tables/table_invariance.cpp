@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every stored tensor, recomputed here in exact arithmetic and apart from the solver:
 // invariance under one subdivision step, the unit-square calibration, the gauge rule.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Exact tensor arithmetic for the table tests, written apart from the generator:
 // full tensors from the stored ones, the refinement operator, facet sums.

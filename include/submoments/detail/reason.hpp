@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "../status.hpp"
+#include "reason_storage.hpp"
 
 namespace submoments::detail {
 

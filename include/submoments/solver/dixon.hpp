@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Exact solution of a nonsingular integer system B y = c by p-adic (Dixon) lifting:
 // B is factored once modulo a prime p, the p-adic digits of y come from cheap

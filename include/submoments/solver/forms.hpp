@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// @file
 /// The exact solver: the multilinear forms of one binary scheme and one degree d, by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Linear algebra modulo a word-size prime: the fast half of the exact solver (solver/forms.hpp).
 // The prime is a template constant so that `% P` compiles to multiplications.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// @file
 /// A whole scheme solved: the forms of every degree 0 .. D of one mask, and their global forms

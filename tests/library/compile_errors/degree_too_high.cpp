@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: the six-point tables stop at degree six_point::max_degree.
 #include <submoments/submoments.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: the six-point scheme's exact table stops at degree six_point::exact_max_degree,
 // below its double table's.
 #include <submoments/rational.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: the first argument is not a scheme.
 #include <submoments/submoments.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: a scheme header generated for another version of the library.
 #include <submoments/submoments.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: the 0.3 call shape, the scheme as a template argument. A scheme is a value
 // passed first: submoments::moments<2>(submoments::four_point, points).
 #include <submoments/submoments.hpp>

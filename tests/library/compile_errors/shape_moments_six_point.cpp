@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: shape descriptors need the moments of degree 3, and the six-point scheme's
 // exact table (for mpq_class points) stops at degree 2.
 #include <submoments/rational.hpp>

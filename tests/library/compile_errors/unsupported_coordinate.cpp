@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: integer coordinates (convert them to double or mpq_class first).
 #include <submoments/submoments.hpp>
 

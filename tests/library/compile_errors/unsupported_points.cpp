@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must not compile: a vector of doubles is not a range of points.
 #include <submoments/submoments.hpp>
 

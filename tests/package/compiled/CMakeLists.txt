@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A user of the compiled mode: find_package(... COMPONENTS compiled), link submoments::compiled,
 # and every unit declares the built-in schemes' kernels instead of compiling them. One unit of
 # the same program (headers.cpp) compiles them itself: the two must agree, and mixing is fine.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compiled with SUBMOMENTS_COMPILED undefined: this unit instantiates the kernels itself.
 #include <submoments/submoments.hpp>
 

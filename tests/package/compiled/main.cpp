@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The compiled mode gives the same mass properties as the headers alone, for every built-in
 // scheme, and the linear scheme's are the polygon's (shoelace formula).
 #include <submoments/submoments.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The optional components of the installed package: exact arithmetic and Eigen.
 cmake_minimum_required(VERSION 3.16)
 project(submoments_components LANGUAGES CXX)

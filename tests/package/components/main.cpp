@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exact moments through submoments::rational, Eigen matrices through submoments::eigen.
 #include <submoments/eigen.hpp>
 #include <submoments/rational.hpp>

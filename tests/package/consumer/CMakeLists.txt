@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A game-engine style user of the installed package: standard library only, no exceptions,
 # no RTTI, warnings as errors, strict ISO C++ (every call must be unambiguous by the standard).
 cmake_minimum_required(VERSION 3.16)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Mass properties of a rounded box for a physics body, as a game would ask for them.
 #include <submoments/submoments.hpp>
 

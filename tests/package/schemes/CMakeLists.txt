@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Schemes of your own from the installed package: submoments_add_scheme with the installed
 # generator, a family at a tension and a mask.
 cmake_minimum_required(VERSION 3.16)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tags generated at build time by submoments_add_scheme (see CMakeLists.txt) against the
 // library's own answers: the run-time solver for the same mask and the built-in Chaikin tag.
 #include <submoments/custom.hpp>

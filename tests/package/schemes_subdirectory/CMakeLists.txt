@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Schemes of your own with the submoments sources in the build (add_subdirectory, as
 # FetchContent does): the generator is built here, the checks are those of ../schemes.
 cmake_minimum_required(VERSION 3.16)

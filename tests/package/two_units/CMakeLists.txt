@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The headers, rational.hpp included, from two translation units of one program: no ODR trouble.
 cmake_minimum_required(VERSION 3.16)
 project(submoments_two_units LANGUAGES CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "units.hpp"
 
 std::vector<unit_result> evaluate_in_first() {

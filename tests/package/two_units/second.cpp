@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "units.hpp"
 
 // cubic_bspline is instantiated here as well as in first.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What both translation units evaluate: the same templates, instantiated in each (one scheme in
 // both, the others in one or the other), so the linker must merge identical definitions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The compiled mode's gradient kernels of the built-in schemes, declared as moment_kernels.hpp declares
 // their moments' kernels, one per degree 0 .. max_degree: the table run backwards

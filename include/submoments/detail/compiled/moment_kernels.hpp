@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The compiled mode (the CMake target submoments::compiled defines SUBMOMENTS_COMPILED): the
 // chunk kernels of the built-in schemes are declared here (their gradients' kernels in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The compiled mode's kernels of schemes solved at run time (runtime_kernel.hpp), declared as
 // moment_kernels.hpp declares the built-in schemes': each degree 0 .. runtime_max_degree, and

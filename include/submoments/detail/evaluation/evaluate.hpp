@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The evaluation pipeline shared by all public functions: check the input, pick a reference
 // point, contract the table in the local frame. The arithmetic is chosen by `evaluator<T>`

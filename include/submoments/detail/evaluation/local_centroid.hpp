@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What centroid, central_moments and mass_properties all need first: the status of the
 // evaluation and the centroid, both in the local frame and rounded to T.

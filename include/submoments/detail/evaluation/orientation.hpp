@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reporting a region with positive area whatever the orientation of its curve, as
 // mass_properties, shape_moments and extruded_mass_properties do: a clockwise simple curve reads

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The exact contraction for mpq_class coordinates, from a scheme's exact table.
 //

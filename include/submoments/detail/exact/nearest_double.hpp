@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The double nearest to a rational (ties to even), the one rounding used wherever an exact
 // value becomes a double: the generated tables' coefficients, run-time schemes, the command's

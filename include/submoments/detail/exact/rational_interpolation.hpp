@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// @file
 /// Rational interpolation: from the exact values of a rational function P/Q at distinct

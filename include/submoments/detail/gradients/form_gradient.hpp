@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The derivatives of a global form in the control points, term by term, in any arithmetic:
 // for gradient.hpp (floating point) and exact/exact_contract.hpp (integers and rationals).

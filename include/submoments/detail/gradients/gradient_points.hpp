@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The last steps of the vector gradients: the rows of the kernels (table_gradient.hpp,
 // quadrature_gradient.hpp) shifted from the reference point to the origin and written as

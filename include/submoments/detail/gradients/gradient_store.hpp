@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing the gradients of a block of W consecutive control points, held as one vector per
 // moment and coordinate (lane j: point j), into point_gradient's arrays. For double, when the

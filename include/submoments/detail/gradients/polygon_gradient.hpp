@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The gradients of the linear scheme's moments (the curve is its control polygon), each control
 // point from its two neighbours alone: the derivatives stay in registers from the frame to the

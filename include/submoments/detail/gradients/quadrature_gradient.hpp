@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The gradients of a B-spline scheme's moments by quadrature, as moments() computes the moments
 // themselves (kernels/gauss_kernel.hpp): far fewer operations than the table run backwards

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The gradients of a generated tag's moments, on the table kernel's program (kernels/table_kernel.hpp):
 // the same frame, blocks of W facets and groups, run backwards. A group adds

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The frame shared by the floating-point kernels: the closed curve is copied chunk by chunk
 // into one stack buffer (x then y, structure of arrays, the wrap-around unrolled), so a facet

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The floating-point contraction: raw moments of a closed curve from its (already shifted)
 // control points, in double. The kernels live in their own headers: chunk_frame.hpp (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which vector instructions the running CPU offers, asked once. Only x86-64 with GCC or Clang
 // dispatches (target attributes and __builtin_cpu_supports); everything else, and any build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Gauss-Legendre quadrature per facet for the schemes whose facets are uniform B-spline pieces
 // (a tag's bspline_order is m: linear, Chaikin, cubic B-spline, a quartic B-spline of your own):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The table kernel for tables known only at run time (custom.hpp's schemes): the same global
 // form, the same grouping of terms by all factors but the last y (table_kernel.hpp), the same

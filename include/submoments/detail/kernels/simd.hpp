@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Vectors of W doubles for the kernels, and which instruction set the running CPU offers.
 //

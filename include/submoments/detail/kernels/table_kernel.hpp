@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The table-driven kernel, for every scheme: the global-form table regrouped at compile time
 // (constexpr arrays, no heap, no run-time initialisation) and evaluated on blocks of facets.

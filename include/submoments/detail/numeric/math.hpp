@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The few functions of <cmath> the library calls, for float, double and long double.
 //

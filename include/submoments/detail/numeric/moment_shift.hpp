@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Moving raw moments between frames: with x = x' + r_x, y = y' + r_y,
 //   M_{p,q} = sum_{i<=p} sum_{j<=q} C(p,i) C(q,j) r_x^(p-i) r_y^(q-j) M'_{i,j}.
