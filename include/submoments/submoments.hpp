@@ -14,6 +14,7 @@
 /// Every function takes the scheme first, then the points, and returns a result<V> (status.hpp).
 
 #include "area.hpp"
+#include "batch.hpp"
 #include "central_moments.hpp"
 #include "centroid.hpp"
 #include "design.hpp"

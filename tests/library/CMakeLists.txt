@@ -5,6 +5,7 @@ if(POLICY CMP0110)
 endif()
 set(_library_tests
   status.cpp
+  batch.cpp
   schemes.cpp
   moments.cpp
   area.cpp
