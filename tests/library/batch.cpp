@@ -85,7 +85,7 @@ TEST_CASE("batch: bodies of equal size back to back (interleaved_bodies), float,
     std::vector<float> xy;
     std::vector<std::vector<std::array<float, 2>>> separate(count);
     for (std::size_t i = 0; i < count; ++i)
-        for (const auto& v : test::translated(test::random_star(rng, n), 3.0 * i, -2.0 * i)) {
+        for (const auto& v : test::translated(test::random_star(rng, n), 3.0 * static_cast<double>(i), -2.0 * static_cast<double>(i))) {
             xy.push_back(static_cast<float>(v[0]));
             xy.push_back(static_cast<float>(v[1]));
             separate[i].push_back({static_cast<float>(v[0]), static_cast<float>(v[1])});
