@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: MIT
 # The test suite. Every test executable links submoments_test_main, whose main
 # traps floating-point exceptions (invalid, divide by zero, overflow).
+if(POLICY CMP0110)
+  cmake_policy(SET CMP0110 NEW)  # test names with spaces and colons
+endif()
 find_package(Catch2 2 REQUIRED)
 
 add_library(submoments_test_main STATIC support/test_main.cpp)

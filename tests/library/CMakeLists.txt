@@ -1,8 +1,5 @@
 # SPDX-License-Identifier: MIT
 # Tests of the public headers, one file per header; test names read "header: what it checks".
-if(POLICY CMP0110)
-  cmake_policy(SET CMP0110 NEW)  # test names with spaces and colons
-endif()
 set(_library_tests
   status.cpp
   batch.cpp
