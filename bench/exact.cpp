@@ -8,6 +8,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <utility>
 #include <vector>
@@ -50,7 +51,37 @@ void register_degrees(std::integer_sequence<int, D...>) {
     (register_degree<Scheme, D>(), ...);
 }
 
+// A circle of n points whose coordinates have distinct prime denominators: one common
+// denominator of thousands of bits, the exact path's hardest case.
+std::vector<std::array<mpq_class, 2>> prime_denominator_circle(std::size_t n) {
+    std::vector<long> primes;
+    for (long k = 101; primes.size() < 2 * n; ++k) {
+        bool prime = true;
+        for (long d = 2; d * d <= k && prime; ++d) prime = k % d != 0;
+        if (prime) primes.push_back(k);
+    }
+    std::vector<std::array<mpq_class, 2>> p(n);
+    const double step = 2 * 3.141592653589793 / static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const long dx = primes[2 * k], dy = primes[2 * k + 1];
+        const double angle = step * static_cast<double>(k);
+        p[k] = {mpq_class(static_cast<long>(std::cos(angle) * static_cast<double>(dx) * 7), dx),
+                mpq_class(static_cast<long>(std::sin(angle) * static_cast<double>(dy) * 7), dy)};
+        p[k][0].canonicalize();
+        p[k][1].canonicalize();
+    }
+    return p;
+}
+
 const registrar exact_benchmarks([] {
+    add(bench_name("exact_moments_distinct_denominators", "scheme", "cubic-bspline", "D", 2, "T", "mpq", "n", 800), 800,
+        [](benchmark::State& state) {
+            static const auto points = prime_denominator_circle(800);
+            for (auto _ : state) {
+                auto r = submoments::moments<2>(submoments::cubic_bspline, points);
+                benchmark::DoNotOptimize(r);
+            }
+        });
     submoments::for_each_scheme([](auto scheme) {
         using Scheme = decltype(scheme);
         register_degrees<Scheme>(std::make_integer_sequence<int, Scheme::exact_max_degree + 1>{});

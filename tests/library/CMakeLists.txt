@@ -3,7 +3,6 @@
 set(_library_tests
   status.cpp
   batch.cpp
-  schemes.cpp
   moments.cpp
   area.cpp
   centroid.cpp
@@ -18,7 +17,7 @@ set(_library_tests
   design.cpp
   double_tables.cpp)
 if(TARGET submoments::rational)
-  list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
+  list(APPEND _library_tests schemes.cpp rational.cpp custom.cpp tension_function.cpp)
 endif()
 if(TARGET submoments::eigen)
   list(APPEND _library_tests eigen.cpp)

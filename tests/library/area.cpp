@@ -14,7 +14,7 @@
 
 namespace sm = submoments;
 
-TEST_CASE("area: the unit square at the default tensions (NOTES.md formulas)") {
+TEST_CASE("area: the unit square at the default tensions (the paper's formulas, docs/method.md)") {
     const std::vector<test::point> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     const auto w3 = 1.0 / 32;
     CHECK(*sm::area(sm::dual_three_point, square) ==

@@ -8,7 +8,6 @@
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <string>
@@ -30,7 +29,8 @@ mpq_class frac(long a, long b) {
 
 const std::vector<qpoint> unit_square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
-// The NOTES.md unit-square areas, as rational functions of the tension w.
+// The unit-square areas as rational functions of the tension w: the paper's formulas, with the
+// dual three-point one corrected (docs/method.md, errata).
 mpq_class square_area(const std::string& family, const mpq_class& w) {
     const mpq_class w2 = w * w, w3 = w2 * w, w4 = w3 * w, w5 = w4 * w, w6 = w5 * w, w7 = w6 * w, w8 = w7 * w;
     if (family == "dual-three-point")
@@ -319,13 +319,16 @@ TEST_CASE("custom: float and double evaluation allocates nothing") {
     CHECK(allocations == 0);
 }
 
-TEST_CASE("custom: solving times (printed)") {
+TEST_CASE("custom: every family solves at its default tension, with the support of its mask") {
+    // (How long it takes: the benchmark rows solve_scheme/family:*/D:2.)
     for (const auto& family : sm::scheme_families()) {
-        const auto start = std::chrono::steady_clock::now();
-        const auto s = sm::solve_scheme(sm::family_mask(family.name, *sm::parse_rational(family.tension)), 2);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        INFO(family.name);
+        const auto mask = sm::family_mask(family.name, *sm::parse_rational(family.tension));
+        REQUIRE(mask);
+        const auto s = sm::solve_scheme(mask, 2);
         REQUIRE(s);
-        WARN(std::string(family.name) << " (m = " << s->support() << "), degrees 0 - 2: " << seconds * 1e3 << " ms");
+        CHECK(s->support() == static_cast<int>(mask->size()) - 1);
+        CHECK(s->max_degree() == 2);
     }
 }
 

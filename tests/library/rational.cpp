@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <initializer_list>
 #include <random>
@@ -348,13 +347,10 @@ TEST_CASE("rational: many distinct prime denominators, exact and fast") {
         for (int d = 0; d <= D; ++d)
             for (int k = 0; k <= d; ++k) CHECK((*b)(d - k, k) == (*a)(d - k, k));
     });
-    // n = 800 used to take seconds (every product of numbers over one common denominator of
-    // about 20000 bits); now tens of milliseconds.
+    // Many distinct denominators (n = 800: one common denominator of about 20000 bits); how long
+    // it takes is the benchmark row exact_moments_distinct_denominators/.../n:800.
     const auto big = test::prime_denominator_polygon(800);
-    const auto start = std::chrono::steady_clock::now();
     const auto m = sm::moments<2>(sm::cubic_bspline, big);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     REQUIRE(m);
-    CHECK(seconds < 2.0);
     CHECK((*m)(0, 0) == test::segment_moment(test::bspline_segments(big, 4), 0, 0));
 }

@@ -56,7 +56,7 @@ TEST_CASE("subdivide: Chaikin on the whale gives the paper's S(P)") {
     }
 }
 
-TEST_CASE("subdivide: the point rules of every scheme (paper and NOTES.md)") {
+TEST_CASE("subdivide: the point rules of every scheme (the paper's masks, docs/method.md)") {
     std::mt19937_64 rng(51);
     const auto p = test::random_star(rng, 11);
     check_rule(sm::subdivide(sm::linear, p), p, [](auto at, long k) {

@@ -8,7 +8,6 @@
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <chrono>
 #include <string>
 #include <vector>
 
@@ -152,18 +151,24 @@ TEST_CASE("tension_function: what it cannot do is an error, not an answer") {
     CHECK(std::string(empty.message()).find(sm::describe(sm::status::no_points)) != std::string::npos);
 }
 
-TEST_CASE("tension_function: times per family (printed)") {
+TEST_CASE("tension_function: every family's area and first moments are found, for the square and the whale") {
+    // (How long it takes: the benchmark rows moments_in_tension/family:*.) The six-point whale
+    // takes tens of seconds and is left to the benchmark.
     for (const auto& family : sm::scheme_families()) {
         for (const auto* curve : {&unit_square, &whale}) {
-            if (family.name == "six-point" && curve == &whale) continue;  // tens of seconds
-            const auto start = std::chrono::steady_clock::now();
+            if (family.name == "six-point" && curve == &whale) continue;
+            INFO(family.name << (curve == &whale ? ", whale" : ", unit square"));
             const auto r = sm::moments_in_tension(family.name, *curve, 1);
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             REQUIRE(r);
-            WARN(std::string(family.name) << ", " << (curve == &whale ? "whale" : "unit square")
-                                          << ": area, M10, M01 in " << seconds << " s from " << r->tensions
-                                          << " tensions; M10 has degrees " << r->m10.numerator.size() - 1 << " / "
-                                          << r->m10.denominator.size() - 1);
+            // At the default tension the functions give the moments of the scheme solved there.
+            const mpq_class w = *sm::parse_rational(family.tension);
+            const auto s = sm::solve_scheme(sm::family_mask(family.name, w), 1);
+            REQUIRE(s);
+            const auto m = sm::moments<1>(*s, *curve);
+            REQUIRE(m);
+            CHECK(r->area(w) == (*m)(0, 0));
+            CHECK(r->m10(w) == (*m)(1, 0));
+            CHECK(r->m01(w) == (*m)(0, 1));
         }
     }
 }
