@@ -20,6 +20,7 @@
 #include "../../status.hpp"
 #include "../numeric/moment_index.hpp"
 #include "../schemes/runtime_scheme.hpp"
+#include "rational_evaluator.hpp"
 #include "rational_interpolation.hpp"
 
 namespace submoments::detail {
