@@ -29,3 +29,24 @@ if(TARGET box2d::box2d)
 else()
   message(STATUS "submoments: Box2D 2.4 not found: no Box2D example")
 endif()
+
+# Chipmunk2D 7 (Debian: libchipmunk-dev) ships no CMake package: its header and library, and the
+# major version from chipmunk.h.
+find_path(SUBMOMENTS_CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
+find_library(SUBMOMENTS_CHIPMUNK_LIBRARY chipmunk)
+set(_chipmunk_major "")
+if(SUBMOMENTS_CHIPMUNK_INCLUDE_DIR)
+  file(STRINGS "${SUBMOMENTS_CHIPMUNK_INCLUDE_DIR}/chipmunk/chipmunk.h" _chipmunk_major
+       REGEX "#define CP_VERSION_MAJOR ")
+endif()
+
+if(SUBMOMENTS_CHIPMUNK_LIBRARY AND _chipmunk_major MATCHES "CP_VERSION_MAJOR 7$")
+  add_executable(example_chipmunk chipmunk/main.cpp)
+  target_include_directories(example_chipmunk SYSTEM PRIVATE "${SUBMOMENTS_CHIPMUNK_INCLUDE_DIR}")
+  target_link_libraries(example_chipmunk PRIVATE submoments::submoments "${SUBMOMENTS_CHIPMUNK_LIBRARY}")
+  submoments_strict_warnings(example_chipmunk)
+  add_test(NAME "example: chipmunk body from a cubic B-spline" COMMAND example_chipmunk)
+  set_tests_properties("example: chipmunk body from a cubic B-spline" PROPERTIES LABELS examples)
+else()
+  message(STATUS "submoments: Chipmunk2D 7 not found: no Chipmunk example")
+endif()
