@@ -73,7 +73,7 @@ set_tests_properties("package: install into a prefix" PROPERTIES FIXTURES_SETUP 
 
 set(_consumers consumer)
 if(TARGET submoments::rational)
-  list(APPEND _consumers two_units)
+  list(APPEND _consumers two_units snippet)
 endif()
 if(TARGET submoments::rational AND TARGET submoments::eigen)
   list(APPEND _consumers components)
