@@ -1010,6 +1010,10 @@ NB_MODULE(_core, m) {
                   "keep: str | Sequence[str] = ('area', 'centroid'), pinned: Sequence[int] = (), "
                   "weights: Sequence[float] | None = None, max_iterations: int = 30) -> numpy.ndarray"),
           docs::preserve_moments);
+    // The classes read as submoments.Scheme, submoments.MassData, ... (where they are used from).
+    for (const char* name : {"Scheme", "Moments", "CentralMoments", "MassData", "SolidMassData"})
+        m.attr(name).attr("__module__") = "submoments";
+
     m.def("_mass_properties_batch", &f_mass_properties_batch, "scheme"_a.none(), "bodies"_a.none(), "density"_a.none() = 1.0);
     m.def("_status_sentence", [](int code) { return sm::describe(static_cast<sm::status>(code)); });
     m.def("_time_library", &f_time_library, "call"_a, "scheme"_a.none(), "points"_a.none(), "repeat"_a,
