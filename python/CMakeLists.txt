@@ -12,6 +12,7 @@ cmake_minimum_required(VERSION 3.16)
 project(submoments_python LANGUAGES CXX)
 
 option(SUBMOMENTS_PYTHON_USE_INSTALLED "Link an installed submoments (COMPONENTS compiled) when one is found" ON)
+option(SUBMOMENTS_PYTHON_EXACT "exact=True and schemes solved at run time, when GMP (gmpxx) is found" ON)
 
 if(SUBMOMENTS_PYTHON_USE_INSTALLED)
   find_package(submoments 1.0 CONFIG QUIET COMPONENTS compiled OPTIONAL_COMPONENTS rational)
@@ -45,12 +46,15 @@ nanobind_add_module(_core NOMINSIZE
   src/calls_exact.cpp)
 target_link_libraries(_core PRIVATE submoments::compiled)
 target_compile_features(_core PRIVATE cxx_std_17)
-if(TARGET submoments::rational)
+if(SUBMOMENTS_PYTHON_EXACT AND TARGET submoments::rational)
   target_link_libraries(_core PRIVATE submoments::rational)
   target_compile_definitions(_core PRIVATE SUBMOMENTS_PYTHON_EXACT=1)
-else()
+elseif(SUBMOMENTS_PYTHON_EXACT)
   message(STATUS "submoments (Python): GMP (gmpxx) not found: built without exact=True and without "
                  "schemes solved at run time (Debian: apt-get install libgmp-dev)")
+else()
+  message(STATUS "submoments (Python): built without exact=True and schemes solved at run time "
+                 "(SUBMOMENTS_PYTHON_EXACT is off)")
 endif()
 
 install(TARGETS _core LIBRARY DESTINATION submoments COMPONENT python)

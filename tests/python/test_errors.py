@@ -229,3 +229,12 @@ def test_moments_index_errors():
     c = sm.central_moments("linear", SQUARE, degree=1)
     with pytest.raises(IndexError):
         c[2, 0]
+
+
+@pytest.mark.skipif(sm.exact_available, reason="built with GMP")
+def test_without_gmp_exact_calls_say_why():
+    for call in (lambda: sm.area("linear", SQUARE, exact=True), lambda: sm.Scheme(mask="1/4,3/4,3/4,1/4"),
+                 lambda: sm.Scheme.family("four-point"), lambda: sm.shape_moments("linear", SQUARE, exact=True)):
+        with pytest.raises(sm.Error, match="without GMP"):
+            call()
+    assert sm.area("linear", SQUARE) == 1.0
