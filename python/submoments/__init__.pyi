@@ -9,6 +9,7 @@ import numpy.typing as npt
 
 __version__: str
 exact_available: bool
+__all__: list[str]
 
 # An (n, 2) array of x, y (or anything numpy reads as one; OpenCV's (n, 1, 2) contours too), or
 # a list of them (the curves of one region, holes clockwise). With exact=True, coordinates may
@@ -101,6 +102,7 @@ class SolidMassData:
 class MassDataBatch:
     table: np.ndarray
     status: np.ndarray
+    def __init__(self, table: np.ndarray, status: np.ndarray) -> None: ...
     def __len__(self) -> int: ...
     @property
     def mass(self) -> np.ndarray: ...
