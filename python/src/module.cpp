@@ -7,6 +7,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -1018,6 +1019,18 @@ NB_MODULE(_core, m) {
     m.def("_status_sentence", [](int code) { return sm::describe(static_cast<sm::status>(code)); });
     m.def("_time_library", &f_time_library, "call"_a, "scheme"_a.none(), "points"_a.none(), "repeat"_a,
           "Seconds per call of the library's own call (C++, in a loop), for bench/python_speed.py.");
+    m.def(
+        "_time_shape_dict",
+        [](long repeat) {
+            sm::shape_moment_set<double> s;
+            s.m00 = 1.5;
+            s.mu20 = 0.25;
+            using clock = std::chrono::steady_clock;
+            const auto start = clock::now();
+            for (long i = 0; i < repeat; ++i) nb::object d = shape_moments_dict(s);  // made and freed
+            return std::chrono::duration<double>(clock::now() - start).count() / static_cast<double>(repeat);
+        },
+        "repeat"_a, "Seconds to make and free shape_moments' dict of 24 floats, for bench/python_speed.py.");
     m.def("_time_library_batch", &f_time_library_batch, "scheme"_a.none(), "bodies"_a.none(), "repeat"_a,
           "Seconds per call of the library's mass_properties_batch (C++, in a loop), for bench/python_speed.py.");
 }
