@@ -116,3 +116,24 @@ def test_smooth_scheme_differs_from_the_polygon():
     for k in ("m00", "m10", "m20", "mu20", "nu02", "mu30"):
         assert approx[k] == pytest.approx(exact[k], rel=1e-3, abs=1e-6)
     assert abs(exact["m00"] - cv2.moments(control.astype(np.float32))["m00"]) > 1e-2
+
+
+@pytest.mark.skipif(not sm.exact_available, reason="built without GMP")
+def test_where_they_differ_opencv_is_the_one_off():
+    """Central moments that are small by cancellation differ from OpenCV's by more than 1e-12 of
+    their own size: against the exact rational value of the same polygon, ours are the nearer
+    (OpenCV forms them from the raw moments about the origin; the library in the curve's frame)."""
+    from fractions import Fraction
+
+    ours_err = opencv_err = 0.0
+    for seed in range(10):
+        rng = np.random.default_rng(seed)
+        contour = random_polygon(rng, int(rng.integers(3, 200)), rng.uniform(-5, 5, 2), float(rng.uniform(0.5, 20)))
+        exact = sm.shape_moments("linear", contour.astype(np.float64), exact=True)
+        ours = sm.shape_moments("linear", contour.astype(np.float64))
+        theirs = cv2.moments(contour)
+        for k in ("mu20", "mu11", "mu02", "mu30", "mu21", "mu12", "mu03"):
+            if exact[k] != 0:
+                ours_err = max(ours_err, float(abs(Fraction(ours[k]) - exact[k]) / abs(exact[k])))
+                opencv_err = max(opencv_err, float(abs(Fraction(theirs[k]) - exact[k]) / abs(exact[k])))
+    assert ours_err < 1e-11 and ours_err < opencv_err
