@@ -20,6 +20,10 @@ else()
   set(SUBMOMENTS_TOP_LEVEL OFF)
 endif()
 
+# GMP's C++ interface (SUBMOMENTS_GMP_FOUND): exact arithmetic (submoments::rational), the
+# generator and the command need it.
+include(cmake/submoments-gmp.cmake)
+
 # The headers, and the generator for schemes of your own (submoments_add_scheme) wherever GMP
 # is found, are for everyone; the rest is for working on submoments itself: turn it off with
 # -DSUBMOMENTS_DEVELOPER=OFF (and the generator with -DSUBMOMENTS_BUILD_GENERATOR=OFF).
@@ -30,10 +34,14 @@ option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOME
 option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_COMPILED "Build and install the compiled kernels, submoments::compiled"
   ${SUBMOMENTS_TOP_LEVEL})
+option(SUBMOMENTS_INSTALL "Generate the install rules (cmake/install.cmake)" ${SUBMOMENTS_TOP_LEVEL})
 option(SUBMOMENTS_FUZZ "Build the fuzz targets (Clang, libFuzzer) and their bounded runs as tests" OFF)
 option(SUBMOMENTS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(SUBMOMENTS_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
+    message(FATAL_ERROR "SUBMOMENTS_SANITIZE needs GCC or Clang, not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -17,10 +17,12 @@ if(TARGET submoments::compiled)
   target_link_libraries(submoments_cli_core PUBLIC submoments::compiled)
 endif()
 target_compile_features(submoments_cli_core PUBLIC cxx_std_17)
-target_compile_options(submoments_cli_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(submoments_cli_core PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow>")
 
 add_executable(submoments-cli main.cpp)
 set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)
 target_link_libraries(submoments-cli PRIVATE submoments_cli_core)
-target_compile_options(submoments-cli PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(submoments-cli PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow>")
 

@@ -9,22 +9,25 @@
 include(CMakePackageConfigHelpers)
 
 # The optional targets in the build tree too (tests, command line tool), where their
-# dependency is present.
-find_path(SUBMOMENTS_GMPXX_INCLUDE_DIR gmpxx.h)
-find_library(SUBMOMENTS_GMPXX_LIBRARY gmpxx)
-find_library(SUBMOMENTS_GMP_LIBRARY gmp)
-if(SUBMOMENTS_GMPXX_INCLUDE_DIR AND SUBMOMENTS_GMPXX_LIBRARY AND SUBMOMENTS_GMP_LIBRARY)
+# dependency is present; CMakeLists.txt has looked for GMP (submoments-gmp.cmake).
+if(SUBMOMENTS_GMP_FOUND)
   add_library(submoments_rational INTERFACE)
   add_library(submoments::rational ALIAS submoments_rational)
-  target_include_directories(submoments_rational INTERFACE ${SUBMOMENTS_GMPXX_INCLUDE_DIR})
-  target_link_libraries(submoments_rational INTERFACE submoments
-    ${SUBMOMENTS_GMPXX_LIBRARY} ${SUBMOMENTS_GMP_LIBRARY})
+  target_include_directories(submoments_rational INTERFACE ${SUBMOMENTS_GMP_INCLUDE_DIRS})
+  target_link_libraries(submoments_rational INTERFACE submoments ${SUBMOMENTS_GMP_LIBRARIES})
 endif()
 find_package(Eigen3 3.3 CONFIG QUIET)
 if(TARGET Eigen3::Eigen)
   add_library(submoments_eigen INTERFACE)
   add_library(submoments::eigen ALIAS submoments_eigen)
   target_link_libraries(submoments_eigen INTERFACE submoments Eigen3::Eigen)
+endif()
+
+# The install rules: only when asked for (SUBMOMENTS_INSTALL, on when submoments is the top-level
+# project), so that a project taking the sources with add_subdirectory or FetchContent installs
+# nothing of them.
+if(NOT SUBMOMENTS_INSTALL)
+  return()
 endif()
 
 set(SUBMOMENTS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/submoments
@@ -57,4 +60,5 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
   ${CMAKE_CURRENT_LIST_DIR}/submoments-add-scheme.cmake
+  ${CMAKE_CURRENT_LIST_DIR}/submoments-gmp.cmake
   DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})

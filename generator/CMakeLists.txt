@@ -8,12 +8,14 @@ set_target_properties(submoments-generate PROPERTIES EXPORT_NAME generate)
 target_compile_features(submoments-generate PRIVATE cxx_std_17)
 target_link_libraries(submoments-generate PRIVATE submoments::rational)
 # The solver's inner loops dominate the regeneration time: optimise even in debug builds.
-target_compile_options(submoments-generate PRIVATE -O2)
+target_compile_options(submoments-generate PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O2>)
 
-install(TARGETS submoments-generate EXPORT submoments-generator-targets
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(EXPORT submoments-generator-targets NAMESPACE submoments::
-  DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+if(SUBMOMENTS_INSTALL)
+  install(TARGETS submoments-generate EXPORT submoments-generator-targets
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT submoments-generator-targets NAMESPACE submoments::
+    DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+endif()
 
 if(SUBMOMENTS_DEVELOPER)
   # Rewrites the checked-in tables (and the tests' tensors).

@@ -13,7 +13,8 @@ target_compile_features(submoments_test_main PUBLIC cxx_std_17)
 
 # Strict warnings on our test targets only.
 function(submoments_strict_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  target_compile_options(${target} PRIVATE
+    "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion>")
 endfunction()
 
 include(Catch)

@@ -10,7 +10,7 @@ target_link_libraries(submoments-table-tests PRIVATE
   submoments::rational submoments_test_main)
 submoments_strict_warnings(submoments-table-tests)
 # Exact arithmetic on big tensors: keep it optimised in every build type.
-target_compile_options(submoments-table-tests PRIVATE -O2)
+target_compile_options(submoments-table-tests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O2>)
 catch_discover_tests(submoments-table-tests TEST_PREFIX "tables: ")
 
 if(TARGET submoments-generate)

@@ -11,7 +11,8 @@ find_package(submoments 1.0 CONFIG REQUIRED COMPONENTS compiled)
 add_executable(compiled_consumer main.cpp headers.cpp)
 target_link_libraries(compiled_consumer PRIVATE submoments::compiled)
 target_compile_features(compiled_consumer PRIVATE cxx_std_17)
-target_compile_options(compiled_consumer PRIVATE -Wall -Wextra -Werror -pedantic-errors -fno-exceptions -fno-rtti)
+target_compile_options(compiled_consumer PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Werror;-pedantic-errors;-fno-exceptions;-fno-rtti>")
 set_source_files_properties(headers.cpp PROPERTIES COMPILE_OPTIONS "-USUBMOMENTS_COMPILED")
 
 enable_testing()

@@ -8,7 +8,7 @@ find_package(submoments CONFIG REQUIRED COMPONENTS rational eigen)
 add_executable(components main.cpp)
 target_link_libraries(components PRIVATE submoments::rational submoments::eigen)
 target_compile_features(components PRIVATE cxx_std_17)
-target_compile_options(components PRIVATE -Wall -Wextra -Werror)
+target_compile_options(components PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Werror>")
 
 enable_testing()
 add_test(NAME components COMMAND components)

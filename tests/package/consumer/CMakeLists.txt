@@ -13,7 +13,8 @@ endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE submoments::submoments)
 target_compile_features(consumer PRIVATE cxx_std_17)
-target_compile_options(consumer PRIVATE -Wall -Wextra -Werror -pedantic-errors -fno-exceptions -fno-rtti)
+target_compile_options(consumer PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Werror;-pedantic-errors;-fno-exceptions;-fno-rtti>")
 
 enable_testing()
 add_test(NAME consumer COMMAND consumer)

@@ -8,7 +8,7 @@ find_package(submoments CONFIG REQUIRED COMPONENTS rational)
 add_executable(two_units main.cpp first.cpp second.cpp)
 target_link_libraries(two_units PRIVATE submoments::rational)
 target_compile_features(two_units PRIVATE cxx_std_17)
-target_compile_options(two_units PRIVATE -Wall -Wextra -Werror)
+target_compile_options(two_units PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Werror>")
 
 enable_testing()
 add_test(NAME two_units COMMAND two_units)
