@@ -23,14 +23,20 @@ endif()
 # GMP's C++ interface (SUBMOMENTS_GMP_FOUND): exact arithmetic (submoments::rational), the
 # generator and the command need it.
 include(cmake/submoments-gmp.cmake)
+if(SUBMOMENTS_TOP_LEVEL AND SUBMOMENTS_GMP_FOUND)
+  set(_submoments_command_default ON)
+else()
+  set(_submoments_command_default OFF)
+endif()
 
-# The headers, and the generator for schemes of your own (submoments_add_scheme) wherever GMP
-# is found, are for everyone; the rest is for working on submoments itself: turn it off with
+# The headers, the generator for schemes of your own (submoments_add_scheme) wherever GMP is
+# found and, at top level, the compiled kernels and the command are for everyone; the tests
+# and the benchmarks are for working on submoments itself: turn them off with
 # -DSUBMOMENTS_DEVELOPER=OFF (and the generator with -DSUBMOMENTS_BUILD_GENERATOR=OFF).
-option(SUBMOMENTS_DEVELOPER "Build the tests, the command and the benchmarks" ${SUBMOMENTS_TOP_LEVEL})
+option(SUBMOMENTS_DEVELOPER "Build the tests and the benchmarks" ${SUBMOMENTS_TOP_LEVEL})
 option(SUBMOMENTS_BUILD_TESTS "Build the test suite (needs Catch2 2, GMP, Eigen)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_GENERATOR "Build and install submoments-generate when GMP is found" ON)
-option(SUBMOMENTS_BUILD_CLI "Build the submoments command (needs GMP)" ${SUBMOMENTS_DEVELOPER})
+option(SUBMOMENTS_BUILD_CLI "Build and install the submoments command (needs GMP)" ${_submoments_command_default})
 option(SUBMOMENTS_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, GMP)" ${SUBMOMENTS_DEVELOPER})
 option(SUBMOMENTS_BUILD_COMPILED "Build and install the compiled kernels, submoments::compiled"
   ${SUBMOMENTS_TOP_LEVEL})

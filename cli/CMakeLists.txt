@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The submoments command. Needs GMP (gmpxx) for --exact. A tool of the source tree: not installed.
+# The submoments command. Needs GMP (gmpxx) for --exact. Installed as the component "command".
 if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "The submoments command needs GMP with C++ support (Debian: libgmp-dev), "
                       "or configure with -DSUBMOMENTS_BUILD_CLI=OFF")
@@ -25,4 +25,7 @@ set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)
 target_link_libraries(submoments-cli PRIVATE submoments_cli_core)
 target_compile_options(submoments-cli PRIVATE
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow>")
+if(SUBMOMENTS_INSTALL)
+  install(TARGETS submoments-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT command)
+endif()
 

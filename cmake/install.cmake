@@ -25,7 +25,11 @@ endif()
 
 # The install rules: only when asked for (SUBMOMENTS_INSTALL, on when submoments is the top-level
 # project), so that a project taking the sources with add_subdirectory or FetchContent installs
-# nothing of them.
+# nothing of them. Each rule belongs to a component, so that
+#   cmake --install <build> --component development|generator|command
+# installs one part: "development" the headers, the compiled library and the CMake package;
+# "generator" submoments-generate (generator/CMakeLists.txt) and "command" submoments
+# (cli/CMakeLists.txt).
 if(NOT SUBMOMENTS_INSTALL)
   return()
 endif()
@@ -33,14 +37,16 @@ endif()
 set(SUBMOMENTS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/submoments
   CACHE STRING "Where the submoments package configuration is installed")
 
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
 install(TARGETS submoments EXPORT submoments-targets)
-install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+install(EXPORT submoments-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR}
+  COMPONENT development)
 if(TARGET submoments_compiled)
   # Its own export set: only COMPONENTS compiled brings a library built for this machine.
   install(TARGETS submoments_compiled EXPORT submoments-compiled-targets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(EXPORT submoments-compiled-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+  install(EXPORT submoments-compiled-targets NAMESPACE submoments:: DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR}
+    COMPONENT development)
 endif()
 
 configure_package_config_file(cmake/submoments-config.cmake.in
@@ -55,10 +61,10 @@ else()
 endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ${_submoments_arch})
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/submoments)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/submoments COMPONENT development)
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/submoments-config-version.cmake
   ${CMAKE_CURRENT_LIST_DIR}/submoments-add-scheme.cmake
   ${CMAKE_CURRENT_LIST_DIR}/submoments-gmp.cmake
-  DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+  DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR} COMPONENT development)

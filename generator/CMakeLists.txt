@@ -11,10 +11,11 @@ target_link_libraries(submoments-generate PRIVATE submoments::rational)
 target_compile_options(submoments-generate PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O2>)
 
 if(SUBMOMENTS_INSTALL)
+  # The program and its imported target (find_package(... COMPONENTS generator)) together.
   install(TARGETS submoments-generate EXPORT submoments-generator-targets
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT generator)
   install(EXPORT submoments-generator-targets NAMESPACE submoments::
-    DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR})
+    DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR} COMPONENT generator)
 endif()
 
 if(SUBMOMENTS_DEVELOPER)

@@ -7,6 +7,7 @@
 
 #include <submoments/masks.hpp>
 #include <submoments/solver/scheme.hpp>
+#include <submoments/version.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -32,7 +33,8 @@ const char* usage =
     "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own); the exact\n"
     "table and the tensors only to E <= D (default: D, or a built-in scheme's own), since\n"
     "exact tables grow fast with the degree. Every degree is solved and verified exactly.\n"
-    "Weights and tensions are integers or fractions such as -1/16.\n";
+    "Weights and tensions are integers or fractions such as -1/16.\n"
+    "--help prints this text, --version the version.\n";
 
 std::string family_names() {
     std::string names;
@@ -114,7 +116,11 @@ options parse(int argc, char** argv) {
         else if (arg == "--namespace") o.space = value();
         else if (arg == "--degree") o.degree = parse_degree(arg, value());
         else if (arg == "--exact-degree") o.exact_degree = parse_degree(arg, value());
-        else if (arg == "--help" || arg == "-h") {
+        else if (arg == "--version") {
+            std::cout << "submoments-generate " << SUBMOMENTS_VERSION_MAJOR << '.' << SUBMOMENTS_VERSION_MINOR << '.'
+                      << SUBMOMENTS_VERSION_PATCH << "\n";
+            std::exit(0);
+        } else if (arg == "--help" || arg == "-h") {
             std::cout << usage << "Families: " << family_names() << ".\n";
             std::exit(0);
         } else fail("unknown option \"" + arg + "\"\n" + usage);

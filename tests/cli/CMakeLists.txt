@@ -11,13 +11,22 @@ target_link_libraries(test_cli_parsing PRIVATE submoments_cli_core submoments_te
 submoments_strict_warnings(test_cli_parsing)
 catch_discover_tests(test_cli_parsing TEST_PREFIX "cli.")
 
-# A configured tree installs, without the command.
-add_test(NAME cli.not_installed
-         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install
-                 -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
-                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
-set_tests_properties(cli.not_installed PROPERTIES TIMEOUT 120)
+# The command installs as its own component and runs from there (check_install.cmake).
+if(SUBMOMENTS_INSTALL)
+  if(TARGET submoments-generate)
+    set(_with_generator ON)
+  else()
+    set(_with_generator OFF)
+  endif()
+  add_test(NAME cli.installed
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install -DVERSION=${PROJECT_VERSION}
+                   -DWITH_GENERATOR=${_with_generator}
+                   -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+  set_tests_properties(cli.installed PROPERTIES TIMEOUT 120)
+endif()
 
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
