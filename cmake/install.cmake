@@ -27,9 +27,9 @@ endif()
 # project), so that a project taking the sources with add_subdirectory or FetchContent installs
 # nothing of them. Each rule belongs to a component, so that
 #   cmake --install <build> --component development|generator|command
-# installs one part: "development" the headers, the compiled library and the CMake package;
-# "generator" submoments-generate (generator/CMakeLists.txt) and "command" submoments
-# (cli/CMakeLists.txt).
+# installs one part: "development" the headers, the compiled library, the CMake package and
+# the pkg-config files; "generator" submoments-generate (generator/CMakeLists.txt) and
+# "command" submoments (cli/CMakeLists.txt).
 if(NOT SUBMOMENTS_INSTALL)
   return()
 endif()
@@ -68,3 +68,35 @@ install(FILES
   ${CMAKE_CURRENT_LIST_DIR}/submoments-add-scheme.cmake
   ${CMAKE_CURRENT_LIST_DIR}/submoments-gmp.cmake
   DESTINATION ${SUBMOMENTS_INSTALL_CMAKEDIR} COMPONENT development)
+
+# pkg-config: submoments (the headers), submoments-rational (adds GMP's gmpxx.pc) and, with the
+# compiled kernels, submoments-compiled (the static library). The headers' files go to the
+# architecture-independent share/pkgconfig, the library's beside it in lib/pkgconfig. Their
+# prefix is found from where the file is (${pcfiledir}), so that a tree installed with
+# cmake --install --prefix elsewhere than it was configured for, or a package unpacked
+# anywhere, still points at its own headers and library.
+function(_submoments_pkgconfig name pcdir)
+  # Relative install directories are written relative to the prefix, absolute ones as they are.
+  if(IS_ABSOLUTE "${pcdir}")
+    set(SUBMOMENTS_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  else()
+    file(RELATIVE_PATH _up "/${pcdir}" "/")
+    string(REGEX REPLACE "/$" "" _up "${_up}")
+    set(SUBMOMENTS_PC_PREFIX "\${pcfiledir}/${_up}")
+  endif()
+  foreach(_dir INCLUDEDIR LIBDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
+      set(SUBMOMENTS_PC_${_dir} "${CMAKE_INSTALL_${_dir}}")
+    else()
+      set(SUBMOMENTS_PC_${_dir} "\${prefix}/${CMAKE_INSTALL_${_dir}}")
+    endif()
+  endforeach()
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/pkgconfig/${name}.pc.in
+    ${PROJECT_BINARY_DIR}/pkgconfig/${name}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${name}.pc DESTINATION ${pcdir} COMPONENT development)
+endfunction()
+_submoments_pkgconfig(submoments ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+_submoments_pkgconfig(submoments-rational ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+if(TARGET submoments_compiled)
+  _submoments_pkgconfig(submoments-compiled ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

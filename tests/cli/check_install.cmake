@@ -56,7 +56,7 @@ if(EXISTS ${WORK}/development/bin)
   message(FATAL_ERROR "the development component installed programs: ${_programs}")
 endif()
 foreach(_file include/submoments/submoments.hpp share/cmake/submoments/submoments-config.cmake
-              share/cmake/submoments/submoments-gmp.cmake)
+              share/cmake/submoments/submoments-gmp.cmake share/pkgconfig/submoments.pc)
   if(NOT EXISTS ${WORK}/development/${_file})
     message(FATAL_ERROR "the development component did not install ${_file}")
   endif()

@@ -111,3 +111,22 @@ foreach(_consumer IN LISTS _consumers)
   endif()
 endforeach()
 
+# The pkg-config files of the same prefix, on a compiler's command line.
+find_program(SUBMOMENTS_PKG_CONFIG NAMES pkg-config pkgconf)
+if(SUBMOMENTS_PKG_CONFIG AND CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
+  set(_modules submoments)
+  if(TARGET submoments::compiled)
+    list(APPEND _modules submoments-compiled)
+  endif()
+  if(TARGET submoments::rational)
+    list(APPEND _modules submoments-rational)
+  endif()
+  string(REPLACE ";" "," _modules "${_modules}")
+  add_test(NAME "package: pkg-config consumer builds and runs"
+    COMMAND ${CMAKE_COMMAND} -DPKG_CONFIG=${SUBMOMENTS_PKG_CONFIG} -DCXX=${CMAKE_CXX_COMPILER}
+      -DPREFIX=${_prefix} -DMODULES=${_modules} -DVERSION=${PROJECT_VERSION}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-pkg_config
+      -P ${PROJECT_SOURCE_DIR}/tests/package/pkg_config/check.cmake)
+  set_tests_properties("package: pkg-config consumer builds and runs" PROPERTIES
+    FIXTURES_REQUIRED submoments_package)
+endif()
