@@ -22,7 +22,7 @@ include(Catch)
 add_test(NAME "license: every source file names its license (SPDX)"
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/license_lines.cmake)
 
-foreach(_part tables library cli)
+foreach(_part tables library cli packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})
   endif()

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+# The packages built from this tree and used by a consumer (label packaging; scripts/test
+# runs them after the main build), and the CMake files configured with Clang. A test whose
+# tool is missing says so and is skipped.
+if(SUBMOMENTS_SANITIZE OR NOT SUBMOMENTS_INSTALL)
+  return()  # nothing to package: a sanitizer build, or one without the install rules
+endif()
+
+set(_skipped "SKIPPED: ")
+
+# The whole project (tests, command, benchmarks) configures with Clang too.
+add_test(NAME "packaging: the CMake files configure with Clang"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clang
+    -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/clang_configure.cmake)
+set_tests_properties("packaging: the CMake files configure with Clang" PROPERTIES
+  LABELS packaging TIMEOUT 300 SKIP_REGULAR_EXPRESSION "${_skipped}")
