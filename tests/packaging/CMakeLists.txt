@@ -1,12 +1,24 @@
 # SPDX-License-Identifier: MIT
 # The packages built from this tree and used by a consumer (label packaging; scripts/test
-# runs them after the main build), and the CMake files configured with Clang. A test whose
-# tool is missing says so and is skipped.
+# runs them after the main build): the Debian packages of debian/ (from this very build, not
+# rebuilt), and the CMake files configured with Clang. A test whose tool is missing says so
+# and is skipped.
 if(SUBMOMENTS_SANITIZE OR NOT SUBMOMENTS_INSTALL)
   return()  # nothing to package: a sanitizer build, or one without the install rules
 endif()
 
 set(_skipped "SKIPPED: ")
+
+# Debian: dpkg-buildpackage with SUBMOMENTS_BUILD_DIR naming this tree, on a copy of debian/.
+if(TARGET submoments::compiled AND TARGET submoments-generate AND TARGET submoments-cli)
+  add_test(NAME "packaging: Debian packages build and their consumers run"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/debian -DVERSION=${PROJECT_VERSION}
+      -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/debian.cmake)
+  set_tests_properties("packaging: Debian packages build and their consumers run" PROPERTIES
+    LABELS packaging TIMEOUT 900 SKIP_REGULAR_EXPRESSION "${_skipped}")
+endif()
 
 # The whole project (tests, command, benchmarks) configures with Clang too.
 add_test(NAME "packaging: the CMake files configure with Clang"
