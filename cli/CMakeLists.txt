@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The submoments command. Needs GMP (gmpxx) for --exact. A tool of the source tree: not installed.
+# The submoments command. Needs GMP (gmpxx) for --exact. Installed as the component "command".
 if(NOT TARGET submoments::rational)
   message(FATAL_ERROR "The submoments command needs GMP with C++ support (Debian: libgmp-dev), "
                       "or configure with -DSUBMOMENTS_BUILD_CLI=OFF")
@@ -17,10 +17,15 @@ if(TARGET submoments::compiled)
   target_link_libraries(submoments_cli_core PUBLIC submoments::compiled)
 endif()
 target_compile_features(submoments_cli_core PUBLIC cxx_std_17)
-target_compile_options(submoments_cli_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(submoments_cli_core PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow>")
 
 add_executable(submoments-cli main.cpp)
 set_target_properties(submoments-cli PROPERTIES OUTPUT_NAME submoments)
 target_link_libraries(submoments-cli PRIVATE submoments_cli_core)
-target_compile_options(submoments-cli PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(submoments-cli PRIVATE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow>")
+if(SUBMOMENTS_INSTALL)
+  install(TARGETS submoments-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT command)
+endif()
 

@@ -13,7 +13,8 @@ target_compile_features(submoments_test_main PUBLIC cxx_std_17)
 
 # Strict warnings on our test targets only.
 function(submoments_strict_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  target_compile_options(${target} PRIVATE
+    "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion>")
 endfunction()
 
 include(Catch)
@@ -21,7 +22,7 @@ include(Catch)
 add_test(NAME "license: every source file names its license (SPDX)"
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/license_lines.cmake)
 
-foreach(_part tables library cli docs)
+foreach(_part tables library cli docs packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})
   endif()
