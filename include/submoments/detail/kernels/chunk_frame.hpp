@@ -29,11 +29,16 @@ struct chunk_frame {
     alignas(64) double data[2 * y_start];
 };
 
+/// How much of a last, partial chunk's frame is zeroed after its points: all of it, or only
+/// what the moment kernels' partial block reads (frame_block_max - 1 past the last point). At
+/// n = 8 the whole buffer, 2 x 264 doubles, took 85 ns of a 290 ns mass_properties.
+enum class frame_zeros { whole, block };
+
 /// Copies the points start .. start + count + m - 2 (indices wrap modulo n) of `local(i)`
 /// (relative to the reference point) into the frame, zeros after them.
 template <int m, class Local>
 SUBMOMENTS_KERNEL_INLINE void fill_frame(chunk_frame<m>& frame, const Local& local, std::size_t n,
-                                              std::size_t start, int count) {
+                                              std::size_t start, int count, frame_zeros zeros = frame_zeros::whole) {
     constexpr int ys = chunk_frame<m>::y_start;
     const int size = count + m - 1;
     if (start + static_cast<std::size_t>(size) <= n) {  // no wrap-around: a plain loop
@@ -52,8 +57,26 @@ SUBMOMENTS_KERNEL_INLINE void fill_frame(chunk_frame<m>& frame, const Local& loc
         }
     }
     if (count < frame_chunk) {  // the last chunk: its partial block reads the padding
-        for (int j = size; j < ys; ++j) frame.data[j] = frame.data[ys + j] = 0;
+        const int end = zeros == frame_zeros::whole ? ys : size + frame_block_max;
+        for (int j = size; j < end; ++j) frame.data[j] = frame.data[ys + j] = 0;
     }
+}
+
+/// fill_frame of a whole curve of n <= frame_chunk points: the points in order, then the m - 1
+/// that wrap around (more than once when n < m - 1), then what a partial block reads.
+template <int m, class Local>
+SUBMOMENTS_KERNEL_INLINE void fill_small_frame(chunk_frame<m>& frame, const Local& local, int n) {
+    constexpr int ys = chunk_frame<m>::y_start;
+    for (int j = 0; j < n; ++j) {
+        const auto p = local(static_cast<std::size_t>(j));
+        frame.data[j] = p[0];
+        frame.data[ys + j] = p[1];
+    }
+    for (int j = n; j < n + m - 1; ++j) {  // copies of the first points: no index wraps twice
+        frame.data[j] = frame.data[j - n];
+        frame.data[ys + j] = frame.data[ys + j - n];
+    }
+    for (int j = n + m - 1; j < n + m - 1 + frame_block_max; ++j) frame.data[j] = frame.data[ys + j] = 0;
 }
 
 /// Whether the first `size` x and y of the frame are finite: v - v is 0 for finite v and NaN

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <utility>
 
 #include "chunk_frame.hpp"
@@ -61,9 +62,11 @@ using rule_of = gauss_rule<Scheme::support, gauss_nodes(Scheme::support, D)>;
 
 /// What a chunk kernel adds: the moments it computes, in the order of moment_index (the
 /// quadrature's without its 1/(p+1)), and M_{0,0}'s magnitude.
+/// Not zeroed when made: the jobs assign every value the caller reads, and zeroing it (rep stos)
+/// cost more than a small curve's kernel.
 struct chunk_result {
-    double moment[moment_count(3)] = {};
-    double area_magnitude = 0;
+    double moment[moment_count(3)];
+    double area_magnitude;
 };
 
 /// The blocks of one chunk of `count` facets, one vector of type V each (one hardware vector:
@@ -76,21 +79,43 @@ SUBMOMENTS_KERNEL_INLINE void sum_blocks(const double* frame, int count, const A
     block_sums<V, M> sums;
     int f = 0;
     for (; f + B <= count; f += B) add_block(frame + f, sums);
-    // Lanes of the chunk: sums after whole blocks, then the partial block's first lanes.
-    alignas(64) double lanes[M + 1][B];
-    for (int mu = first; mu < M; ++mu) store(sums.moment[mu], lanes[mu]);
-    store(sums.area_magnitude, lanes[M]);
     if (f < count) {
+        // The partial block's first count - f lanes: the others (facets that start in the
+        // padding) masked to zero, which adds nothing, so the lanes' sums are those of the
+        // facets alone, exactly.
         block_sums<V, M> part;
         add_block(frame + f, part);
-        alignas(64) double values[B];
-        for (int mu = first; mu <= (first == 0 ? M : M - 1); ++mu) {  // M: the magnitude, with M_{0,0}
-            store(mu < M ? part.moment[mu] : part.area_magnitude, values);
-            for (int j = 0; j < count - f; ++j) lanes[mu][j] += values[j];
+        if constexpr (B > 1) {  // (a block of one facet is never partial)
+            using bits = decltype(V{} < V{});
+            bits lane{};
+            for (int j = 0; j < B; ++j) lane[j] = j;
+            const bits keep = lane < static_cast<long long>(count - f);  // all ones or zeros
+            const auto add_kept = [&keep](V& into, const V& v) SUBMOMENTS_INLINE_LAMBDA {
+                bits b;
+                std::memcpy(&b, &v, sizeof v);
+                b &= keep;
+                V kept;
+                std::memcpy(&kept, &b, sizeof kept);
+                into += kept;
+            };
+            unrolled<M - first>([&](auto k) SUBMOMENTS_INLINE_LAMBDA {
+                add_kept(sums.moment[first + decltype(k)::value], part.moment[first + decltype(k)::value]);
+            });
+            if constexpr (first == 0) add_kept(sums.area_magnitude, part.area_magnitude);
         }
     }
-    for (int mu = first; mu < M; ++mu) r.moment[mu] = sum_lanes<B>(lanes[mu]);
-    if (first == 0) r.area_magnitude = sum_lanes<B>(lanes[M]);
+    // The lanes of the chunk in a fixed order; unrolled, so that the sums stay registers.
+    unrolled<M - first>([&](auto k) SUBMOMENTS_INLINE_LAMBDA {
+        constexpr int mu = first + decltype(k)::value;
+        alignas(64) double lanes[B];
+        store(sums.moment[mu], lanes);
+        r.moment[mu] = sum_lanes<B>(lanes);
+    });
+    if constexpr (first == 0) {
+        alignas(64) double lanes[B];
+        store(sums.area_magnitude, lanes);
+        r.area_magnitude = sum_lanes<B>(lanes);
+    }
 }
 
 /// The jobs of a chunk kernel: the table's moments of one degree d (M_{0,0} with its
@@ -197,31 +222,59 @@ struct tag_kernels {
     }
 };
 
+/// Adds a chunk's (or the compensated chunks') moments to `out`, the quadrature's with their
+/// factor 1/(p+1): unrolled, so that the divisors are constants.
+template <int D, class Value>
+SUBMOMENTS_KERNEL_INLINE void add_moments(bool quadrature, const Value& value, double (&out)[moment_count(D)]) {
+    unrolled<D + 1>([&](auto p_constant) SUBMOMENTS_INLINE_LAMBDA {
+        constexpr int p = decltype(p_constant)::value;
+        unrolled<D + 1 - p>([&](auto q_constant) SUBMOMENTS_INLINE_LAMBDA {
+            constexpr int mu = moment_index(p, decltype(q_constant)::value);
+            out[mu] += quadrature && mu > 0 ? value(mu) / (p + 1) : value(mu);
+        });
+    });
+}
+
+/// A curve of at most one chunk: no compensation, no pass of its own over the frame.
+template <int D, isa Level, class V, class Kernels, class Local>
+SUBMOMENTS_KERNEL_INLINE bool contract_one_chunk(const Kernels& kernels, const Local& local, int n,
+                                                 double (&out)[moment_count(D)], double& area_magnitude) {
+    constexpr int m = Kernels::support;
+    chunk_frame<m> frame;
+    fill_small_frame(frame, local, n);
+    chunk_result r;
+    kernels.template chunk<Level, V>(frame, n, r);
+    // Every coordinate enters M_{0,0} and its magnitude with a nonzero coefficient, so a NaN or
+    // an infinity in the frame makes them NaN or infinite: checking these two instead of the
+    // frame saves a pass that would wait for the frame's stores to reach the cache.
+    if (!(r.area_magnitude - r.area_magnitude == 0 && r.moment[0] - r.moment[0] == 0)) return false;
+    add_moments<D>(kernels.quadrature, [&r](int mu) { return r.moment[mu]; }, out);
+    area_magnitude += r.area_magnitude;
+    return true;
+}
+
 /// The loop over chunks: copy, check, run the chunk kernels of `kernels` (tag_kernels, or the
 /// run-time table's), sum the chunks with compensation.
 template <int D, isa Level, class V, class Kernels, class Local>
 SUBMOMENTS_KERNEL_INLINE bool contract_chunks(const Kernels& kernels, const Local& local, std::size_t n,
                                               double (&out)[moment_count(D)], double& area_magnitude) {
     static_assert(D <= 3, "chunk_result holds the moments through degree 3");
+    if (n <= static_cast<std::size_t>(frame_chunk))
+        return contract_one_chunk<D, Level, V>(kernels, local, static_cast<int>(n), out, area_magnitude);
     constexpr int m = Kernels::support;
     constexpr int count_of_moments = moment_count(D);
-    const bool quadrature = kernels.quadrature;
     std::array<compensated_sum, count_of_moments + 1> total{};
     chunk_frame<m> frame;
     for (std::size_t start = 0; start < n; start += frame_chunk) {
         const int count = chunk_length(n, start);
-        fill_frame(frame, local, n, start, count);
+        fill_frame(frame, local, n, start, count, frame_zeros::block);
         if (!frame_finite<V>(frame, count + m - 1)) return false;
         chunk_result r;
         kernels.template chunk<Level, V>(frame, count, r);
         for (int mu = 0; mu < count_of_moments; ++mu) total[mu].add(r.moment[mu]);
         total[count_of_moments].add(r.area_magnitude);
     }
-    for (int p = 0; p <= D; ++p)
-        for (int q = 0; p + q <= D; ++q) {
-            const int mu = moment_index(p, q);
-            out[mu] += quadrature && mu > 0 ? total[mu].value() / (p + 1) : total[mu].value();
-        }
+    add_moments<D>(kernels.quadrature, [&total](int mu) { return total[mu].value(); }, out);
     area_magnitude += total[count_of_moments].value();
     return true;
 }

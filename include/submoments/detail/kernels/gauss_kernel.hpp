@@ -91,27 +91,36 @@ private:
 template <int m, int D, int y_start, class V, int moments>
 SUBMOMENTS_KERNEL_INLINE void gauss_block(const double* frame, const gauss_rule<m, gauss_nodes(m, D)>& rule,
                                                V (&sums)[moments]) {
+    // The loops over points and moments are unrolled by hand (unrolled<>), so that the sums'
+    // indices are constants and the sums registers: at -O2 the compilers left them loops over
+    // an array in memory, with moment_index computed at run time.
     V x[m];
     V y[m];
-    for (int i = 0; i < m; ++i) load(x[i], frame + i), load(y[i], frame + y_start + i);
+    unrolled<m>([&](auto i) SUBMOMENTS_INLINE_LAMBDA {
+        load(x[i], frame + i);
+        load(y[i], frame + y_start + i);
+    });
     for (int g = 0; g < gauss_nodes(m, D); ++g) {
         V X = rule.b[g][0] * x[0];
         V Y = rule.b[g][0] * y[0];
         V dY = rule.db[g][0] * y[0];
-        for (int i = 1; i < m; ++i) {
+        unrolled<m - 1>([&](auto j) SUBMOMENTS_INLINE_LAMBDA {
+            constexpr int i = decltype(j)::value + 1;
             X += rule.b[g][i] * x[i];
             Y += rule.b[g][i] * y[i];
             dY += rule.db[g][i] * y[i];
-        }
+        });
         V xp = rule.w[g] * dY * X;  // w X^{p+1} Y'
-        for (int p = 0; p <= D; ++p) {
+        unrolled<D + 1>([&](auto p_constant) SUBMOMENTS_INLINE_LAMBDA {
+            constexpr int p = decltype(p_constant)::value;
             V term = xp;
-            for (int q = 0; p + q <= D; ++q) {
-                if (p + q > 0) sums[moment_index(p, q)] += term;
-                term *= Y;
-            }
-            xp *= X;
-        }
+            unrolled<D + 1 - p>([&](auto q_constant) SUBMOMENTS_INLINE_LAMBDA {
+                constexpr int q = decltype(q_constant)::value;
+                if constexpr (p + q > 0) sums[moment_index(p, q)] += term;
+                if constexpr (p + q < D) term *= Y;
+            });
+            if constexpr (p < D) xp *= X;
+        });
     }
 }
 

@@ -302,8 +302,8 @@ SUBMOMENTS_KERNEL_INLINE void table_moment(const double* frame, block_sums<V, M>
     V y[m];
     V y_magnitude[m];  // |y|, for M_{0,0}'s magnitude
     load_leaves<V, table_program::program<Table, D>::y_start>(frame, y, std::make_integer_sequence<int, m>{});
-    if constexpr (with_magnitude)
-        for (int e = 0; e < m; ++e) absolute(y_magnitude[e], y[e]);
+    if constexpr (with_magnitude)  // unrolled: a loop kept y[] in memory at -O2
+        unrolled<m>([&](auto e) SUBMOMENTS_INLINE_LAMBDA { absolute(y_magnitude[e], y[e]); });
     V acc[2] = {};
     V acc_magnitude[2] = {};
     add_all_runs<Table, D, mu>(frame, y, y_magnitude, acc, acc_magnitude, std::make_integer_sequence<int, m>{});
