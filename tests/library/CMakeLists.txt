@@ -17,7 +17,8 @@ set(_library_tests
   gradient.cpp
   preserve.cpp
   design.cpp
-  double_tables.cpp)
+  double_tables.cpp
+  small_curves.cpp)
 if(TARGET submoments::rational)
   list(APPEND _library_tests rational.cpp custom.cpp tension_function.cpp)
 endif()

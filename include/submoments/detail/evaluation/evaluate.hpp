@@ -11,6 +11,8 @@
 #include "../../status.hpp"
 #include "../../version.hpp"
 #include "../kernels/contract.hpp"
+#include "../kernels/small_area.hpp"
+#include "../kernels/small_polygon.hpp"
 #include "../numeric/math.hpp"
 #include "../numeric/moment_index.hpp"
 #include "../points/point_access.hpp"
@@ -54,31 +56,73 @@ struct tag_source {
     }
     std::size_t area_terms() const { return Scheme::term_begin[1] - Scheme::term_begin[0]; }
     const exact_form_view& exact_form() const { return exact_view_of<Scheme>(); }
+    /// M_{0,0} of n <= small_curve_max points, by the area form's lags (small_area.hpp).
+    template <class X, class Y>
+    double small_area(const X& x, const Y& y, std::size_t n) const {
+        return detail::small_area<Scheme>(x, y, static_cast<int>(n));
+    }
+    /// Whether the moments through degree D of n <= small_curve_max points have a closed form:
+    /// the polygons of the linear scheme (the B-spline of order 2), through degree 3.
+    template <int D>
+    static constexpr bool small_closed_form = Scheme::bspline_order == 2 && D >= 1 && D <= 3;
+    /// contract() by that closed form (small_polygon.hpp); false when a coordinate is not finite.
+    template <int D, class Local>
+    bool small_moments(const Local& local, std::size_t n, double (&out)[moment_count(D)], double& magnitude) const {
+        small_polygon_moments<D>(local, n, out, magnitude);
+        return math::isfinite(out[0]) && math::isfinite(magnitude);
+    }
 };
 
-/// The reference point of n >= 1 floating-point points: the mean of at most 64 control points
-/// at equal strides (all of them for n <= 64), in the arithmetic `compute`. Coordinates relative
-/// to it are small, so translation costs no precision, and it is near the centroid, so the
-/// central moments lose little to cancellation. A sample, not all points: the contraction's copy
-/// is then the only pass over the input, and it checks every shifted coordinate for NaN and
-/// infinity. The first point when the mean is not finite (a non-finite point, or ones near
-/// overflow).
+/// Whether a source has the small curves' paths (the generated tags do; run-time tables take
+/// the chunk kernels at every size).
+template <class Source, class = void>
+inline constexpr bool has_small_paths = false;
+template <class Source>
+inline constexpr bool has_small_paths<Source, std::void_t<decltype(Source::template small_closed_form<1>)>> = true;
+
+/// The reference point of n >= 1 floating-point points: the mean of a power of two of control
+/// points at equal strides (all n when n is one, at most 64), in the arithmetic `compute`.
+/// Coordinates relative to it are small, so translation costs no precision, and it is near the
+/// centroid, so the central moments lose little to cancellation. A sample, not all points: the
+/// contraction's copy is then the only pass over the input, and it checks every shifted
+/// coordinate for NaN and infinity. A power of two, so that the mean is a multiplication, not a
+/// division on the way to the kernels. The first point when the mean is not finite (a
+/// non-finite point, or ones near overflow).
 template <class compute, class Access>
 std::array<compute, 2> reference_point(const Access& points) {
     const std::size_t n = points.size();
     const compute x0 = points.x(0);
     const compute y0 = points.y(0);
-    const std::size_t samples = n < 64 ? n : 64;
-    compute sx[4] = {};  // four partial sums in a fixed order: no single chain of additions
-    compute sy[4] = {};
-    for (std::size_t k = 0; k < samples; ++k) {
-        // k n / 64 without a division (no overflow: n < 2^57 points fit in memory)
-        const std::size_t i = n < 64 ? k : (k * n) >> 6;
-        sx[k % 4] += compute(points.x(i)) - x0;
-        sy[k % 4] += compute(points.y(i)) - y0;
+    std::size_t samples = 64;
+    while (samples > n) samples /= 2;
+    const unsigned stride_shift = [&] {  // sample k is point k n / samples: (k n) >> log2(samples)
+        unsigned s = 0;
+        while ((std::size_t{1} << s) < samples) ++s;
+        return s;
+    }();
+    // Four partial sums in a fixed order (sample k into sum k % 4): no single chain of
+    // additions. Written out by four, so that the sums are registers, not an array indexed at
+    // run time (that was 30 instructions a point).
+    compute sx0 = 0, sx1 = 0, sx2 = 0, sx3 = 0;
+    compute sy0 = 0, sy1 = 0, sy2 = 0, sy3 = 0;
+    // No overflow in k n: n < 2^57 points fit in memory.
+    const auto add = [&](std::size_t k, compute& sx, compute& sy) {
+        const std::size_t i = samples == n ? k : (k * n) >> stride_shift;
+        sx += compute(points.x(i)) - x0;
+        sy += compute(points.y(i)) - y0;
+    };
+    std::size_t k = 0;
+    for (; k + 4 <= samples; k += 4) {
+        add(k, sx0, sy0);
+        add(k + 1, sx1, sy1);
+        add(k + 2, sx2, sy2);
+        add(k + 3, sx3, sy3);
     }
-    const compute rx = x0 + ((sx[0] + sx[1]) + (sx[2] + sx[3])) / static_cast<compute>(samples);
-    const compute ry = y0 + ((sy[0] + sy[1]) + (sy[2] + sy[3])) / static_cast<compute>(samples);
+    if (k < samples) add(k++, sx0, sy0);  // samples is 1 or 2
+    if (k < samples) add(k, sx1, sy1);
+    const compute inverse = compute(1) / static_cast<compute>(samples);  // exact, and folded
+    const compute rx = x0 + ((sx0 + sx1) + (sx2 + sx3)) * inverse;
+    const compute ry = y0 + ((sy0 + sy1) + (sy2 + sy3)) * inverse;
     if (!math::isfinite(rx) || !math::isfinite(ry)) return {x0, y0};
     return {rx, ry};
 }
@@ -105,7 +149,13 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             r.state = status::no_points;
             return r;
         }
-        const auto reference = reference_point<compute>(points);
+        // The area alone does not depend on the reference point, only its rounding does: any
+        // point near the curve will do, and the first one costs no pass of its own.
+        constexpr bool small_area_path = D == 0 && has_small_paths<Source>;
+        const bool small = n <= static_cast<std::size_t>(small_curve_max);
+        const auto reference = small_area_path && small
+                                   ? std::array<compute, 2>{compute(points.x(0)), compute(points.y(0))}
+                                   : reference_point<compute>(points);
         const compute rx = reference[0];
         const compute ry = reference[1];
         r.ref_x = rx;
@@ -114,9 +164,35 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             return std::array<double, 2>{static_cast<double>(compute(points.x(i)) - rx),
                                          static_cast<double>(compute(points.y(i)) - ry)};
         };
+        if constexpr (small_area_path) {
+            if (small) {
+                // No magnitude: with D = 0 nothing asks whether the area is zero.
+                const auto x = [&](int i) SUBMOMENTS_INLINE_LAMBDA {
+                    return static_cast<double>(compute(points.x(static_cast<std::size_t>(i))) - rx);
+                };
+                const auto y = [&](int i) SUBMOMENTS_INLINE_LAMBDA {  // differences in compute
+                    return compute(points.y(static_cast<std::size_t>(i)));
+                };
+                const double area = source.small_area(x, y, n);
+                if (!math::isfinite(area)) r.state = status::non_finite_input;
+                r.m[0] = area;
+                return r;
+            }
+        }
         double raw[moment_count(D)] = {};
         double magnitude = 0;
-        if (!source.template contract<D>(shifted, n, raw, magnitude)) {
+        bool finite_input;
+        if constexpr (has_small_paths<Source> && D > 0) {
+            if constexpr (Source::template small_closed_form<D>) {
+                finite_input = small ? source.template small_moments<D>(shifted, n, raw, magnitude)
+                                     : source.template contract<D>(shifted, n, raw, magnitude);
+            } else {
+                finite_input = source.template contract<D>(shifted, n, raw, magnitude);
+            }
+        } else {
+            finite_input = source.template contract<D>(shifted, n, raw, magnitude);
+        }
+        if (!finite_input) {
             r.state = status::non_finite_input;
             return r;
         }
@@ -150,13 +226,21 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
     static void principal_axes(compute a, compute b, compute c, compute& larger, compute& smaller,
                                compute& angle) {
         const compute mean = (a + c) / 2;
-        const compute radius = math::hypot((a - c) / 2, b);
+        const compute half_difference = (a - c) / 2;
+        // sqrt of the sum of squares, within an ulp of hypot's and at a fraction of its cost
+        // (hypot was a sixth of mass_properties at n = 8); hypot itself only where a square
+        // would overflow or lose its precision to underflow.
+        const compute squares = half_difference * half_difference + b * b;
+        // Above min / eps, a square that underflowed is below the sum's last bit.
+        const bool in_range = squares < std::numeric_limits<compute>::max() &&
+                              squares >= std::numeric_limits<compute>::min() / std::numeric_limits<compute>::epsilon();
+        const compute radius = in_range ? math::sqrt(squares) : math::hypot(half_difference, b);
         larger = mean + radius;
         smaller = mean - radius;
         if (b == 0) {
             angle = a >= c ? compute(0) : math::acos(compute(0));  // 0 or pi/2
         } else {
-            angle = math::atan2(b, (a - c) / 2) / 2;
+            angle = math::atan2(b, half_difference) / 2;
             // atan2 gives -pi for b just below 0 with a < c: the same axis as pi/2, the range's end.
             if (angle <= -math::acos(compute(0))) angle = math::acos(compute(0));
         }
