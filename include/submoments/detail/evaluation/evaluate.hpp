@@ -93,13 +93,18 @@ std::array<compute, 2> reference_point(const Access& points) {
     const std::size_t n = points.size();
     const compute x0 = points.x(0);
     const compute y0 = points.y(0);
-    std::size_t samples = 64;
-    while (samples > n) samples /= 2;
-    const unsigned stride_shift = [&] {  // sample k is point k n / samples: (k n) >> log2(samples)
-        unsigned s = 0;
-        while ((std::size_t{1} << s) < samples) ++s;
-        return s;
-    }();
+    // samples = 2^stride_shift, the largest power of two <= min(n, 64); sample k is point
+    // k n / samples, (k n) >> stride_shift.
+    unsigned stride_shift = 6;
+    if (n < 64) {
+#if defined(__GNUC__) || defined(__clang__)
+        stride_shift = 63u - static_cast<unsigned>(__builtin_clzll(static_cast<unsigned long long>(n)));
+#else
+        stride_shift = 0;
+        while ((std::size_t{2} << stride_shift) <= n) ++stride_shift;
+#endif
+    }
+    const std::size_t samples = std::size_t{1} << stride_shift;
     // Four partial sums in a fixed order (sample k into sum k % 4): no single chain of
     // additions. Written out by four, so that the sums are registers, not an array indexed at
     // run time (that was 30 instructions a point).

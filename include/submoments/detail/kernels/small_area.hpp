@@ -86,16 +86,23 @@ double small_area(const X& x, const Y& y, int n) {
         });
         return total;
     }
-    const auto y_wrapped = [&](int i) {
-        while (i < 0) i += n;
-        while (i >= n) i -= n;
-        return y(i);
-    };
+    // n <= 2 h: the lags wrap, some more than once. A copy with the wrap-around on both sides,
+    // read by scalar loads in one running sum (no vector loads of the copy for the compilers to
+    // make, which would wait for its stores).
+    double xs[2 * h];
+    double ys[2 * h + 2 * h];  // ys[h + i] is point i mod n, for -h <= i < n + h
+    for (int i = 0; i < n; ++i) {
+        xs[i] = x(i);
+        ys[h + i] = double(y(i) - y(0));  // the differences are those of y itself
+    }
+    for (int i = n; i < n + h; ++i) ys[h + i] = ys[h + i - n];  // ascending: i - n may itself wrap
+    for (int i = -1; i >= -h; --i) ys[h + i] = ys[h + i + n];   // descending, the same
     double sum = 0;
     for (int k = 0; k < n; ++k) {
-        double s = 0;
-        for (int j = 1; j <= h; ++j) s += lags.w[j] * double(y_wrapped(k + j) - y_wrapped(k - j));
-        sum += x(k) * s;
+        const double* const at = ys + h + k;
+        double s = lags.w[1] * (at[1] - at[-1]);
+        for (int j = 2; j <= h; ++j) s += lags.w[j] * (at[j] - at[-j]);
+        sum += xs[k] * s;
     }
     return sum;
 }
