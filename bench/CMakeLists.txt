@@ -12,9 +12,19 @@ add_executable(submoments-bench
   submoments_mass.cpp
   submoments_custom.cpp
   submoments_gradient.cpp
+  small_curves.cpp
   exact.cpp)
 target_link_libraries(submoments-bench PRIVATE submoments::rational submoments::compiled benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)
+
+# Box2D 2.4's polygon mass, what the small curves are compared with (optional).
+find_package(box2d 2.4 QUIET)
+if(box2d_FOUND)
+  target_sources(submoments-bench PRIVATE box2d.cpp)
+  target_link_libraries(submoments-bench PRIVATE box2d::box2d)
+else()
+  message(STATUS "submoments: Box2D 2.4 not found: the benchmarks run without box2d_mass")
+endif()
 
 # CI only checks that the program still builds and runs (tiny size, one repetition);
 # benchmarks are not tests, so nothing here asserts a time.

@@ -74,5 +74,7 @@ const std::vector<point<T>>& smooth_curve(std::size_t n) {
 
 /// The sizes every contender runs at.
 inline constexpr std::size_t curve_sizes[] = {8, 64, 4096, std::size_t{1} << 20};
+/// The further small sizes of small_curves.cpp (a physics engine's shapes: 4 to 64 points).
+inline constexpr std::size_t small_curve_sizes[] = {4, 16};
 
 }  // namespace submoments_bench
