@@ -155,12 +155,20 @@ struct evaluator<T, std::enable_if_t<std::is_floating_point_v<T>>> {
             return r;
         }
         // The area alone does not depend on the reference point, only its rounding does: any
-        // point near the curve will do, and the first one costs no pass of its own.
+        // point near the curve will do, and the midpoint of the first point and the one halfway
+        // round costs no pass of its own (x only: the area's y enter as differences).
         constexpr bool small_area_path = D == 0 && has_small_paths<Source>;
         const bool small = n <= static_cast<std::size_t>(small_curve_max);
-        const auto reference = small_area_path && small
-                                   ? std::array<compute, 2>{compute(points.x(0)), compute(points.y(0))}
-                                   : reference_point<compute>(points);
+        const auto reference = [&] {
+            if constexpr (small_area_path) {
+                if (small) {
+                    const compute x0 = points.x(0);
+                    const compute middle = x0 + (compute(points.x(n / 2)) - x0) / 2;
+                    return std::array<compute, 2>{math::isfinite(middle) ? middle : x0, compute(points.y(0))};
+                }
+            }
+            return reference_point<compute>(points);
+        }();
         const compute rx = reference[0];
         const compute ry = reference[1];
         r.ref_x = rx;
