@@ -139,10 +139,11 @@ std::optional<edit_quantities> quantities_of(const std::vector<point>& points) {
     q.mu11 = (*c)(1, 1);
     q.mu02 = (*c)(0, 2);
     if (const auto m = submoments::mass_properties(Scheme{}, points)) {
+        const auto axes = submoments::principal_axes(*m);
         q.mass = m->mass;
-        q.principal_angle = m->principal_angle;
-        q.principal_moments = m->principal_moments;
-        q.axes = m->principal_moments[0] > 0 && m->mass > 0;
+        q.principal_angle = axes.angle;
+        q.principal_moments = axes.moments;
+        q.axes = axes.moments[0] > 0 && m->mass > 0;
     }
     return q;
 }

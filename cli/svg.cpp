@@ -192,12 +192,13 @@ principal_axes principal_axes_of(const panel& pn) {
     principal_axes a;
     if (!pn.mass || !pn.report->has_centroid) return a;
     const submoments::mass_data<double>& m = *pn.mass;
-    const double lambda1 = m.principal_moments[0], lambda2 = m.principal_moments[1];
+    const auto axes = submoments::principal_axes(m);
+    const double lambda1 = axes.moments[0], lambda2 = axes.moments[1];
     if (!(lambda1 > 0) || !(m.mass > 0)) return a;
     a.valid = true;
     a.cx = m.center[0];
     a.cy = m.center[1];
-    a.angle = m.principal_angle;
+    a.angle = axes.angle;
     a.major = 2 * std::sqrt(lambda1 / m.mass);
     a.minor = lambda2 > 0 ? 2 * std::sqrt(lambda2 / m.mass) : 0;
     return a;

@@ -8,8 +8,8 @@
 ///     std::vector<std::array<mpq_class, 2>> whale = {{0, 0}, {2, 0}, {2, 1}, {mpq_class(1, 3), mpq_class(1, 4)}, {0, 1}};
 ///     auto a = submoments::area(submoments::cubic_bspline, whale);   // exactly 8/9
 ///
-/// The exceptions to exactness need square roots and arc tangents: mass_data::principal_moments
-/// and principal_angle, solid_mass_data::principal_moments (those of the xy block, for
+/// The exceptions to exactness need square roots and arc tangents: principal_axes() of a
+/// mass_data, solid_mass_data::principal_moments (those of the xy block, for
 /// extruded_mass_properties) and principal_axes, and shape_moment_set::nu30, nu21, nu12, nu03 (through sqrt(m00), exact when
 /// m00 is the square of a rational). They are computed in double from the exact values (scaled
 /// by a power of two into the range of double, and back exactly) and stored as the mpq_class of

@@ -223,9 +223,10 @@ nb::object float_calls<T>::mass_properties_batch(const scheme_ref& s, const T* x
             row[4] = m.mu20;
             row[5] = m.mu11;
             row[6] = m.mu02;
-            row[7] = m.principal_moments[0];
-            row[8] = m.principal_moments[1];
-            row[9] = m.principal_angle;
+            const auto axes = sm::principal_axes(m);
+            row[7] = axes.moments[0];
+            row[8] = axes.moments[1];
+            row[9] = axes.angle;
         }
         return nb::make_tuple(values, statuses);
     });

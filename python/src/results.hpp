@@ -68,6 +68,7 @@ struct py_solid_mass_data {
 
 template <class T>
 py_mass_data mass_record(const sm::mass_data<T>& m) {
+    const auto axes = sm::principal_axes(m);  // on request in C++; Python has them as attributes
     const T values[10] = {m.mass,
                           m.center[0],
                           m.center[1],
@@ -75,9 +76,9 @@ py_mass_data mass_record(const sm::mass_data<T>& m) {
                           m.mu20,
                           m.mu11,
                           m.mu02,
-                          m.principal_moments[0],
-                          m.principal_moments[1],
-                          m.principal_angle};
+                          axes.moments[0],
+                          axes.moments[1],
+                          axes.angle};
     py_mass_data r;
     fill(r.v, values, 10);
     return r;

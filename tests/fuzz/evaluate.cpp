@@ -76,7 +76,7 @@ void exercise(const std::vector<std::array<T, 2>>& p, int call) {
             const auto r = submoments::mass_properties(Scheme{}, p);
             if (r) {
                 require(finite(r->mass) && r->mass >= 0 && finite(r->center[0]) && finite(r->center[1]));
-                require(finite(r->rotational_inertia) && finite(r->principal_angle));
+                require(finite(r->rotational_inertia) && finite(submoments::principal_axes(*r).angle));
             }
             break;
         }

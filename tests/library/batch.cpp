@@ -24,8 +24,7 @@ namespace {
 template <class T>
 bool same(const sm::mass_data<T>& a, const sm::mass_data<T>& b) {
     return a.mass == b.mass && a.center == b.center && a.rotational_inertia == b.rotational_inertia &&
-           a.mu20 == b.mu20 && a.mu11 == b.mu11 && a.mu02 == b.mu02 && a.principal_moments == b.principal_moments &&
-           a.principal_angle == b.principal_angle;
+           a.mu20 == b.mu20 && a.mu11 == b.mu11 && a.mu02 == b.mu02;
 }
 
 // Bodies of 8 points around different centers, some far from the origin, one empty, one with a

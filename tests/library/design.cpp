@@ -152,7 +152,7 @@ TEST_CASE("design: prescribed principal axes and moments by an affine map, every
             const double expected_area = before->area * std::pow(l1 * l2 / det_before, 0.25);
             CHECK(after->area == Approx(expected_area).epsilon(1e-11));
             const auto mass = sm::mass_properties(S{}, *r);
-            CHECK(mass->principal_angle == Approx(0.4).epsilon(1e-10));
+            CHECK(sm::principal_axes(*mass).angle == Approx(0.4).epsilon(1e-10));
         }
     });
     // Curves so large or small that det(mu) overflows or underflows in double (mu ~ size^4, its

@@ -32,25 +32,25 @@ TEST_CASE("mass_properties: a rectangle, in b2MassData conventions") {
     CHECK(m->mu02 == Approx(w * h * h * h / 12));
     CHECK(m->mu11 == Approx(0).margin(1e-13));
     CHECK(m->rotational_inertia == Approx(density * w * h * (w * w + h * h) / 12));
-    CHECK(m->principal_moments[0] == Approx(w * w * w * h / 12));
-    CHECK(m->principal_moments[1] == Approx(w * h * h * h / 12));
-    CHECK(m->principal_angle == Approx(0).margin(1e-12));
+    CHECK(sm::principal_axes(*m).moments[0] == Approx(w * w * w * h / 12));
+    CHECK(sm::principal_axes(*m).moments[1] == Approx(w * h * h * h / 12));
+    CHECK(sm::principal_axes(*m).angle == Approx(0).margin(1e-12));
 }
 
 TEST_CASE("mass_properties: principal axes of a rotated rectangle") {
     for (double angle : {0.3, 1.2, -0.7, 1.5}) {
         const auto m = sm::mass_properties(sm::linear, rectangle(3, 1, angle, 1, 2));
         REQUIRE(m);
-        CHECK(m->principal_moments[0] == Approx(27.0 / 12));
-        CHECK(m->principal_moments[1] == Approx(3.0 / 12));
-        CHECK(m->principal_angle == Approx(angle).epsilon(1e-12));
+        CHECK(sm::principal_axes(*m).moments[0] == Approx(27.0 / 12));
+        CHECK(sm::principal_axes(*m).moments[1] == Approx(3.0 / 12));
+        CHECK(sm::principal_axes(*m).angle == Approx(angle).epsilon(1e-12));
         // Invariants of the tensor.
-        CHECK(m->mu20 + m->mu02 == Approx(m->principal_moments[0] + m->principal_moments[1]));
+        CHECK(m->mu20 + m->mu02 == Approx(sm::principal_axes(*m).moments[0] + sm::principal_axes(*m).moments[1]));
     }
     // A tall rectangle: the major axis is vertical, angle pi/2.
     const auto tall = sm::mass_properties(sm::linear, rectangle(1, 3, 0, 0, 0));
     REQUIRE(tall);
-    CHECK(tall->principal_angle == Approx(std::acos(0.0)));
+    CHECK(sm::principal_axes(*tall).angle == Approx(std::acos(0.0)));
 }
 
 TEST_CASE("mass_properties: the same for either orientation, positive for simple curves") {
@@ -63,7 +63,7 @@ TEST_CASE("mass_properties: the same for either orientation, positive for simple
         REQUIRE(b);
         CHECK(a->mass > 0);
         CHECK(a->rotational_inertia > 0);
-        CHECK(a->principal_moments[1] > 0);
+        CHECK(sm::principal_axes(*a).moments[1] > 0);
         CHECK(b->mass == Approx(a->mass).epsilon(1e-14));
         CHECK(b->center[0] == Approx(a->center[0]).epsilon(1e-14));
         CHECK(b->mu20 == Approx(a->mu20).epsilon(1e-13));
@@ -131,7 +131,7 @@ TEST_CASE("mass_properties: collinear points off the axes are zero_area, a thin 
         CHECK(m->center[0] == Approx(1.0 / 3).margin(1e-6));  // the mean of the vertices
         CHECK(m->center[1] == Approx((3.0 + 1e-7) / 3).margin(1e-6));
         // Along the line y = 3x: the angle of the major axis is atan(3).
-        CHECK(m->principal_angle == Approx(std::atan(3.0)).epsilon(1e-6));
+        CHECK(sm::principal_axes(*m).angle == Approx(std::atan(3.0)).epsilon(1e-6));
     });
 }
 
@@ -154,7 +154,7 @@ TEST_CASE("mass_properties: density: NaN and infinity are rejected, negative sca
     CHECK(negative->rotational_inertia == -2 * unit->rotational_inertia);
     CHECK(negative->center == unit->center);
     CHECK(negative->mu20 == unit->mu20);
-    CHECK(negative->principal_moments == unit->principal_moments);
+    CHECK(sm::principal_axes(*negative).moments == sm::principal_axes(*unit).moments);
     const auto zero = sm::mass_properties(sm::cubic_bspline, p, 0.0);
     REQUIRE(zero);
     CHECK(zero->mass == 0);
@@ -166,7 +166,7 @@ TEST_CASE("mass_properties: no heap allocation for float and double") {
     const std::size_t made = test::allocations_while([&](const auto& p, const auto& q) {
         sm::for_each_scheme([&](auto tag) {
             sink += sm::mass_properties(tag, p, 2.0)->rotational_inertia;
-            sink += static_cast<double>(sm::mass_properties(tag, q, 2.0f)->principal_angle);
+            sink += static_cast<double>(sm::principal_axes(*sm::mass_properties(tag, q, 2.0f)).angle);
         });
     });
     CHECK(made == 0);

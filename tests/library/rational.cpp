@@ -143,7 +143,7 @@ TEST_CASE("rational: the paper's Chaikin example with repeated points") {
     CHECK(mp->mu02 == frac(63689, 492800));
     CHECK(mp->mass == frac(11, 8));
     CHECK(mp->rotational_inertia == mp->mu20 + mp->mu02);
-    CHECK(mp->principal_moments[0] >= mp->principal_moments[1]);
+    CHECK(sm::principal_axes(*mp).moments[0] >= sm::principal_axes(*mp).moments[1]);
 }
 
 TEST_CASE("rational: moments(subdivide(P)) == moments(P) exactly, every scheme and degree") {
@@ -298,11 +298,11 @@ TEST_CASE("rational: mass_properties of huge and tiny exact coordinates") {
         const mpq_class s4 = s * s * s * s;
         CHECK(m->mass == 3 * s * s);
         CHECK(m->mu20 + m->mu02 == 30 * s4 / 12);
-        const mpq_class major = m->principal_moments[0] / (27 * s4 / 12) - 1;
-        const mpq_class minor = m->principal_moments[1] / (3 * s4 / 12) - 1;
+        const mpq_class major = sm::principal_axes(*m).moments[0] / (27 * s4 / 12) - 1;
+        const mpq_class minor = sm::principal_axes(*m).moments[1] / (3 * s4 / 12) - 1;
         CHECK(std::fabs(major.get_d()) <= 1e-15);
         CHECK(std::fabs(minor.get_d()) <= 1e-14);
-        CHECK(m->principal_angle.get_d() == Approx(std::atan2(4.0, 3.0)).epsilon(1e-15));
+        CHECK(sm::principal_axes(*m).angle.get_d() == Approx(std::atan2(4.0, 3.0)).epsilon(1e-15));
     }
     // Every scheme: scaling the whale by s scales the principal moments by s^4.
     sm::for_each_scheme([&](auto tag) {
@@ -316,10 +316,10 @@ TEST_CASE("rational: mass_properties of huge and tiny exact coordinates") {
             const mpq_class s4 = s * s * s * s;
             CHECK(m->mu20 == s4 * unit->mu20);
             for (int i = 0; i < 2; ++i) {
-                const mpq_class ratio = m->principal_moments[i] / (s4 * unit->principal_moments[i]) - 1;
+                const mpq_class ratio = sm::principal_axes(*m).moments[i] / (s4 * sm::principal_axes(*unit).moments[i]) - 1;
                 CHECK(std::fabs(ratio.get_d()) <= 1e-14);
             }
-            CHECK(m->principal_angle.get_d() == Approx(unit->principal_angle.get_d()).epsilon(1e-14));
+            CHECK(sm::principal_axes(*m).angle.get_d() == Approx(sm::principal_axes(*unit).angle.get_d()).epsilon(1e-14));
         }
     });
 }

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // From local moments to mass properties: the planar body of mass_properties() (Box2D's
-// b2MassData quantities, the central second moments, the principal axes) and the prism of
+// b2MassData quantities, the central second moments; its principal axes on request) and the prism of
 // extruded_mass_properties() (PhysX's and Jolt's mass, center and inertia tensor). The result
 // types come in as template arguments, as in moment_results.hpp.
 
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "../../status.hpp"
@@ -23,13 +25,9 @@ result<Mass> planar_mass_result(const local_moments<C, 2>& local, const C& densi
     const auto c = local_centroid<T>(local);
     if (c.state != status::ok) return R(c.state);
     const auto s = second_moments_about(local, c);  // clockwise: the positive mass of the region
-    C larger;
-    C smaller;
-    C angle;
-    evaluator<T>::principal_axes(s.mu20, s.mu11, s.mu02, larger, smaller, angle);
-    const C values[] = {density * s.area, density * (s.mu20 + s.mu02), s.mu20, s.mu11, s.mu02, larger, smaller, angle};
-    T out[8];
-    for (int i = 0; i < 8; ++i) {
+    const C values[] = {density * s.area, density * (s.mu20 + s.mu02), s.mu20, s.mu11, s.mu02};
+    T out[5];
+    for (int i = 0; i < 5; ++i) {
         if (!evaluator<T>::finite(values[i]) || !evaluator<T>::narrow(values[i], out[i])) {
             return R(status::non_finite_input);
         }
@@ -41,9 +39,32 @@ result<Mass> planar_mass_result(const local_moments<C, 2>& local, const C& densi
     m.mu20 = out[2];
     m.mu11 = out[3];
     m.mu02 = out[4];
-    m.principal_moments = {out[5], out[6]};
-    m.principal_angle = out[7];
     return R(std::move(m));
+}
+
+/// The principal moments (larger first) and the angle of the larger one's axis of the central
+/// second moments (mu20, mu11, mu02) of type T, computed in T's compute type. `Axes` is
+/// planar_axes<T>.
+template <class Axes, class T>
+Axes planar_axes_of(const T& mu20, const T& mu11, const T& mu02) {
+    using C = typename evaluator<T>::compute;
+    C larger;
+    C smaller;
+    C angle;
+    evaluator<T>::principal_axes(C(mu20), C(mu11), C(mu02), larger, smaller, angle);
+    // Rounded to T; for float, a principal moment beyond its range (the trace of two moments
+    // near the largest float) reads as infinity rather than as an out-of-range conversion.
+    const auto rounded = [](const C& v) {
+        T out{};
+        if (!evaluator<T>::narrow(v, out)) {
+            if constexpr (std::is_floating_point_v<T>) out = v < 0 ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::infinity();
+        }
+        return out;
+    };
+    Axes a;
+    a.moments = {rounded(larger), rounded(smaller)};
+    a.angle = rounded(angle);
+    return a;
 }
 
 /// Checks the extent [z0, z1]: non_finite_input for a non-finite bound (or density), empty_extent
