@@ -3,6 +3,7 @@
 
 #include "emit.hpp"
 #include "schemes.hpp"
+#include "surfaces.hpp"
 
 #include <submoments/masks.hpp>
 #include <submoments/solver/scheme.hpp>
@@ -23,6 +24,7 @@ const char* usage =
     "usage: submoments-generate --out DIR [--tensors DIR] [--scheme NAME]... [--degree D] [--exact-degree E]\n"
     "       submoments-generate (--family NAME --tension W | --mask a0,..,am) --name NAME\n"
     "                           --namespace NS --out DIR [--tensors DIR] [--degree D] [--exact-degree E]\n"
+    "       submoments-generate --surfaces DIR\n"
     "\n"
     "The first form writes the built-in schemes (all, or those named) and the registry\n"
     "builtin.hpp; the second one scheme of your own: DIR/NAME.hpp declares the tag NS::NAME,\n"
@@ -31,6 +33,7 @@ const char* usage =
     "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own); the exact\n"
     "table and the tensors only to E <= D (default: D, or a built-in scheme's own), since\n"
     "exact tables grow fast with the degree. Every degree is solved and verified exactly.\n"
+    "The third form writes the tables of the surface functions (include/submoments/tables/surfaces).\n"
     "Weights and tensions are integers or fractions such as -1/16.\n";
 
 std::string family_names() {
@@ -69,7 +72,7 @@ bool is_namespace(const std::string& s) {
 }
 
 struct options {
-    std::string out_dir, tensor_dir, mask_text, family, tension, name, space;
+    std::string out_dir, tensor_dir, mask_text, family, tension, name, space, surface_dir;
     std::vector<std::string> wanted;
     int degree = -1;
     int exact_degree = -1;
@@ -104,6 +107,7 @@ options parse(int argc, char** argv) {
             return argv[++i];
         };
         if (arg == "--out") o.out_dir = value();
+        else if (arg == "--surfaces") o.surface_dir = value();
         else if (arg == "--tensors") o.tensor_dir = value();
         else if (arg == "--scheme") o.wanted.push_back(value());
         else if (arg == "--mask") o.mask_text = value();
@@ -118,7 +122,7 @@ options parse(int argc, char** argv) {
             std::exit(0);
         } else fail("unknown option \"" + arg + "\"\n" + usage);
     }
-    if (o.out_dir.empty()) fail(std::string("--out DIR is required\n") + usage);
+    if (o.out_dir.empty() && o.surface_dir.empty()) fail(std::string("--out DIR is required\n") + usage);
     return o;
 }
 
@@ -172,6 +176,16 @@ void write(const std::string& dir, const std::string& file, const std::string& t
 
 int main(int argc, char** argv) {
     const options o = parse(argc, argv);
+    if (!o.surface_dir.empty()) {
+        const auto start = std::chrono::steady_clock::now();
+        try {
+            for (const auto& table : generator::surface_tables()) write(o.surface_dir, table.file, table.text);
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+        std::printf("surface tables %.3f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        return 0;
+    }
     const bool own = !o.mask_text.empty() || !o.family.empty() || !o.name.empty();
 
     std::vector<generator::scheme_spec> schemes;

@@ -14,7 +14,7 @@ endfunction()
 
 include(Catch)
 
-foreach(_part tables library cli)
+foreach(_part tables library cli surfaces)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})
   endif()

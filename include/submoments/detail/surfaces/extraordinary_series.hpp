@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The irregular piece around a centre as the sum of its rings of regular patches: the
+// configuration P of level k gives, through the operator's rows, the annulus of level k + 1
+// and the configuration of level k + 1. The annulus of level k spans about lambda^k of the
+// first, lambda the subdominant eigenvalue of the local subdivision matrix (at most about
+// 0.66 for Catmull-Clark, 0.5 for Doo-Sabin, 0.6 for Loop at the valences taken), so its
+// flux, whose integrand is bounded by the size of the body about the reference point, falls
+// like lambda^(2k); the sum stops when the configuration is 2^-31 of the body's size, where
+// what is left is below 2^-62 of the body's moments.
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "../numeric/math.hpp"
+#include "extraordinary_operator.hpp"
+#include "local_refinement.hpp"
+#include "surface_number.hpp"
+
+namespace submoments::detail {
+
+/// The relative size of a configuration at which the series stops.
+inline constexpr double series_end = 0x1p-31;
+/// A bound on the levels, whatever the input (a degenerate one that does not shrink).
+inline constexpr int max_series_levels = 400;
+
+template <class Rules, class C>
+class operator_cache;
+
+/// Adds the pieces around every centre (start half-edges of their configurations) to `sum`.
+/// Double: the series. Exact: false with a message (the exact pieces are in exact_forms.hpp).
+template <class Rules, int D, class C, class Accumulator>
+bool add_extraordinary_pieces(const positioned_mesh<C>& mesh, const std::vector<mesh_index>& centers,
+                              operator_cache<Rules, C>& operators, const C& scale, Accumulator& sum,
+                              std::string& message) {
+    constexpr bool face_center = !Rules::elements_are_faces;
+    const mesh_topology& m = mesh.topology;
+    if constexpr (surface_number<C>::exact) {
+        const mesh_index start = centers.front();
+        message = std::string("exact moments around an extraordinary ") + (face_center ? "face" : "vertex") +
+                  " (here of " + (face_center ? "size " : "valence ") +
+                  std::to_string(face_center ? m.face_size(m.face_of[start]) : m.valence[m.origin(start)]) +
+                  ") are not available";
+        (void)operators;
+        (void)scale;
+        (void)sum;
+        return false;
+    } else {
+        std::vector<mesh_index> slot(m.vertex_count, no_index);
+        std::vector<std::array<double, 3>> p, q;
+        for (mesh_index start : centers) {
+            const int n = static_cast<int>(face_center ? m.face_size(m.face_of[start]) : m.valence[m.origin(start)]);
+            const extraordinary_operator<double>& op = operators.get(n);
+            const configuration c = canonical_configuration(m, start, face_center, Rules::config_rounds, slot);
+            const std::size_t K = op.config_size;
+            p.resize(K);
+            for (std::size_t k = 0; k < K; ++k) p[k] = mesh.points[c.vertices[k]];
+            q.resize(op.row_count);
+            const double end = series_end * scale;
+            for (int level = 0; level < max_series_levels; ++level) {
+                for (std::size_t r = 0; r < op.row_count; ++r) {
+                    const double* w = &op.rows[r * K];
+                    double x = 0, y = 0, z = 0;
+                    for (std::size_t k = 0; k < K; ++k) {
+                        x += w[k] * p[k][0];
+                        y += w[k] * p[k][1];
+                        z += w[k] * p[k][2];
+                    }
+                    q[r] = {x, y, z};
+                }
+                for (std::size_t a = 0; a < op.annulus_count; ++a) {
+                    const mesh_index* net = &op.nets[a * Rules::net_size];
+                    sum.add([&](int k) -> const std::array<double, 3>& { return q[net[k]]; });
+                }
+                double spread = 0;
+                for (std::size_t k = 0; k < K; ++k) {
+                    p[k] = q[k];
+                    for (int axis = 0; axis < 3; ++axis)
+                        spread = math::fmax(spread, math::fabs(p[k][axis] - p[0][axis]));
+                }
+                if (!(spread > end)) break;
+            }
+        }
+        return true;
+    }
+}
+
+}  // namespace submoments::detail

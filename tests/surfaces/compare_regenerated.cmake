@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+# Regenerates the surface tables into OUT and compares each file with the checked-in one.
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+execute_process(COMMAND "${GENERATOR}" --surfaces "${OUT}" RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "the generator failed (${result})")
+endif()
+file(GLOB fresh RELATIVE "${OUT}" "${OUT}/*.hpp")
+file(GLOB kept RELATIVE "${CHECKED_IN}" "${CHECKED_IN}/*.hpp")
+list(SORT fresh)
+list(SORT kept)
+if(NOT fresh STREQUAL kept)
+  message(FATAL_ERROR "different sets of surface tables:\n  generated: ${fresh}\n  checked in: ${kept}")
+endif()
+foreach(name IN LISTS fresh)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}/${name}" "${CHECKED_IN}/${name}"
+                  RESULT_VARIABLE differs)
+  if(differs)
+    message(FATAL_ERROR "the checked-in ${name} differs from the generator's output; "
+                        "regenerate with the submoments-regenerate-surfaces target")
+  endif()
+endforeach()
+list(LENGTH fresh count)
+message(STATUS "${count} generated surface tables identical")
