@@ -12,7 +12,8 @@ add_executable(submoments-bench
   submoments_mass.cpp
   submoments_custom.cpp
   submoments_gradient.cpp
-  exact.cpp)
+  exact.cpp
+  surface_mass.cpp)
 target_link_libraries(submoments-bench PRIVATE submoments::rational submoments::compiled benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)
 

@@ -7,7 +7,8 @@ endif()
 # Everything but main, so that the tests can link the parser and the writers.
 add_library(submoments_cli_core STATIC arguments.cpp number.cpp points.cpp option_values.cpp output.cpp svg.cpp
             output_file.cpp usage_text.cpp tension_samples.cpp trace_options.cpp trace.cpp trace_output.cpp
-            trace_svg.cpp trace_command.cpp edit_command.cpp edit_svg.cpp)
+            trace_svg.cpp trace_command.cpp edit_command.cpp edit_svg.cpp
+            obj_reader.cpp surface_command.cpp surface_svg.cpp)
 target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the trace solves its tensions on every core
 target_link_libraries(submoments_cli_core PUBLIC submoments::rational Threads::Threads)

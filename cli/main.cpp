@@ -12,6 +12,7 @@
 #include "output.hpp"
 #include "output_file.hpp"
 #include "points.hpp"
+#include "surface_command.hpp"
 #include "svg.hpp"
 #include "trace_command.hpp"
 #include "usage_text.hpp"
@@ -64,6 +65,7 @@ std::string usage() {
            "                  [--degree D] [--exact] [--json] [--svg FILE] [--extrude Z0,Z1] [FILE]\n"
            "       submoments trace --scheme FAMILY ... (see submoments trace --help)\n"
            "       submoments edit --drag K:X,Y ... (see submoments edit --help)\n"
+           "       submoments surface --scheme NAME FILE.obj (see submoments surface --help)\n"
            "\n"
            "Area, centroid and moments of the region enclosed by the closed subdivision curves\n"
            "whose control points are read from FILE (or standard input, also as \"-\").\n"
@@ -300,6 +302,7 @@ int run(const options& o, const run_time_scheme* custom, const curve_list<T>& cu
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "trace") == 0) return trace_command(argc - 1, argv + 1);
     if (argc > 1 && std::strcmp(argv[1], "edit") == 0) return edit_command(argc - 1, argv + 1);
+    if (argc > 1 && std::strcmp(argv[1], "surface") == 0) return surface_command(argc - 1, argv + 1);
     options o;
     std::string error;
     if (!parse_options(argc, argv, o, error)) {

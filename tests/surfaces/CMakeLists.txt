@@ -34,3 +34,20 @@ if(TARGET submoments-generate)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
   set_tests_properties("surface: the generated tables equal the checked-in ones" PROPERTIES TIMEOUT 600)
 endif()
+
+# The command's part: its OBJ reader (unit tests) and the command itself (a Python script).
+if(TARGET submoments_cli_core)
+  add_executable(submoments_surface_cli_tests obj_reader.cpp)
+  target_link_libraries(submoments_surface_cli_tests PRIVATE submoments_cli_core submoments_test_main)
+  submoments_strict_warnings(submoments_surface_cli_tests)
+  catch_discover_tests(submoments_surface_cli_tests)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    foreach(_check values json exact bad_input svg)
+      add_test(NAME "surface: the command, ${_check}"
+               COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_surface_command.py ${_check}
+                       $<TARGET_FILE:submoments-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/work)
+      set_tests_properties("surface: the command, ${_check}" PROPERTIES TIMEOUT 120)
+    endforeach()
+  endif()
+endif()

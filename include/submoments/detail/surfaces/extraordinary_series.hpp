@@ -78,8 +78,10 @@ bool add_extraordinary_pieces(const positioned_mesh<C>& mesh, const std::vector<
                 double spread = 0;
                 for (std::size_t k = 0; k < K; ++k) {
                     p[k] = q[k];
-                    for (int axis = 0; axis < 3; ++axis)
-                        spread = math::fmax(spread, math::fabs(p[k][axis] - p[0][axis]));
+                    for (int axis = 0; axis < 3; ++axis) {
+                        const double d = math::fabs(p[k][axis] - p[0][axis]);
+                        spread = d > spread ? d : spread;
+                    }
                 }
                 if (!(spread > end)) break;
             }

@@ -70,7 +70,8 @@ prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> prepare_mesh(con
             for (std::size_t axis = 0; axis < 3; ++axis) {
                 const C d = C(points.coordinate(v, static_cast<int>(axis))) - r.reference[axis];
                 r.mesh.points[v][axis] = d;
-                r.scale = math::fmax(r.scale, math::fabs(d));
+                const C size = d < 0 ? -d : d;
+                if (size > r.scale) r.scale = size;
             }
         }
         if (!math::isfinite(r.scale)) r.problem = problem(status::non_finite_input, "the mesh is too large for double");

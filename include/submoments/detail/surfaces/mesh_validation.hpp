@@ -58,13 +58,14 @@ mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh
     m.face_start.assign(1, 0);
     m.face_start.reserve(a.size() + 1);
     m.corner_vertex.clear();
+    m.corner_vertex.reserve(4 * a.size());
     std::vector<mesh_index> last_face(vertex_count, no_index);  // repeated indices in O(size)
     mesh_problem found;
     a.for_each_face([&](std::size_t f, const index* corners, std::size_t count, bool negative) {
-        const std::string face = "face " + std::to_string(f);
+        const auto face = [f] { return "face " + std::to_string(f); };
         if (negative || count < 3) {
             found = problem(status::invalid_mesh,
-                            face + " has " + (negative ? std::string("a negative number of") : std::to_string(count)) +
+                            face() + " has " + (negative ? std::string("a negative number of") : std::to_string(count)) +
                                 (count == 1 ? " corner" : " corners") + "; a face needs at least 3");
             return false;
         }
@@ -77,14 +78,14 @@ mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh
             bool below = false;
             if constexpr (std::is_signed_v<index>) below = i < 0;
             if (below || static_cast<std::make_unsigned_t<index>>(i) >= vertex_count) {
-                found = problem(status::invalid_mesh, face + ", corner " + std::to_string(j) + ": index " +
+                found = problem(status::invalid_mesh, face() + ", corner " + std::to_string(j) + ": index " +
                                                           std::to_string(i) + " is out of range: there " +
                                                           (vertex_count == 1 ? "is 1 vertex" : "are " + std::to_string(vertex_count) + " vertices"));
                 return false;
             }
             const auto v = static_cast<mesh_index>(i);
             if (last_face[v] == f) {
-                found = problem(status::invalid_mesh, face + " repeats vertex " + std::to_string(v));
+                found = problem(status::invalid_mesh, face() + " repeats vertex " + std::to_string(v));
                 return false;
             }
             last_face[v] = static_cast<mesh_index>(f);
@@ -107,6 +108,39 @@ mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh
     return {};
 }
 
+/// The sentence for the edge group {a -> b, b -> a} first met at half-edge h, which is not
+/// one pair of opposite half-edges: found again from the buckets (only on failure).
+inline mesh_problem edge_problem(const mesh_topology& m, const std::vector<mesh_index>& start,
+                                 const std::vector<mesh_index>& outgoing, const std::vector<mesh_index>& ends,
+                                 mesh_index h) {
+    const mesh_index a = m.corner_vertex[h];
+    const mesh_index b = ends[h];
+    std::vector<mesh_index> along, against;
+    for (mesh_index k = start[a]; k < start[a + 1]; ++k)
+        if (ends[outgoing[k]] == b) along.push_back(outgoing[k]);
+    for (mesh_index k = start[b]; k < start[b + 1]; ++k)
+        if (ends[outgoing[k]] == a) against.push_back(outgoing[k]);
+    const std::string edge = "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+    const std::size_t total = along.size() + against.size();
+    if (total == 1)
+        return problem(status::invalid_mesh, edge + " is on the boundary: it belongs to face " +
+                                                 std::to_string(m.face_of[h]) + " only");
+    if (total > 2) {
+        std::vector<mesh_index> owners;
+        std::size_t i = 0, j = 0;  // merged in half-edge order, which is face order
+        while (i < along.size() || j < against.size()) {
+            const bool take_along = j == against.size() || (i < along.size() && along[i] < against[j]);
+            owners.push_back(m.face_of[take_along ? along[i++] : against[j++]]);
+        }
+        return problem(status::invalid_mesh, edge + " belongs to " + std::to_string(total) + " faces: " +
+                                                 list_of_faces(owners) + "; an edge of a closed surface belongs to two");
+    }
+    return problem(status::invalid_mesh, "faces " + std::to_string(m.face_of[along[0]]) + " and " +
+                                             std::to_string(m.face_of[along[1]]) + " both run along " + edge + " from " +
+                                             std::to_string(a) + " to " + std::to_string(b) +
+                                             ": their orientations disagree");
+}
+
 /// Steps 4 and 5 of mesh.hpp on faces read by read_faces: the edges, the fans and valences;
 /// on success `m` is connected (twins, edges, valences; every used vertex interior).
 inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, const mesh_limits& limits) {
@@ -114,52 +148,44 @@ inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, c
     const std::size_t H = m.half_edge_count();
     m.vertex_count = vertex_count;
     m.face_of.resize(H);
-    for (std::size_t f = 0; f < faces; ++f)
-        for (mesh_index h = m.face_start[f]; h < m.face_start[f + 1]; ++h) m.face_of[h] = static_cast<mesh_index>(f);
+    std::vector<mesh_index> ends(H);  // the vertex each half-edge runs to
+    for (std::size_t f = 0; f < faces; ++f) {
+        const mesh_index first = m.face_start[f], last = m.face_start[f + 1] - 1;
+        for (mesh_index h = first; h <= last; ++h) {
+            m.face_of[h] = static_cast<mesh_index>(f);
+            ends[h] = m.corner_vertex[h == last ? first : h + 1];
+        }
+    }
     std::vector<mesh_index> start(vertex_count + std::size_t{1}, 0);
     for (std::size_t h = 0; h < H; ++h) ++start[m.corner_vertex[h] + std::size_t{1}];
     for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-    std::vector<mesh_index> outgoing(H);
+    std::vector<mesh_index> outgoing(H), bucket_end(H);  // per vertex: its half-edges and where they end
     {
         std::vector<mesh_index> fill(start.begin(), start.end() - 1);
-        for (std::size_t h = 0; h < H; ++h) outgoing[fill[m.corner_vertex[h]]++] = static_cast<mesh_index>(h);
-    }
-    // Edges in the order of their first half-edge: each group {a -> b, b -> a} is judged at its
-    // smallest member. Buckets hold their half-edges in increasing order.
-    m.twin.assign(H, no_index);
-    std::vector<mesh_index> along, against;
-    for (std::size_t h = 0; h < H; ++h) {
-        const mesh_index a = m.corner_vertex[h];
-        const mesh_index b = m.target(static_cast<mesh_index>(h));
-        along.clear();
-        against.clear();
-        for (mesh_index k = start[a]; k < start[a + 1]; ++k)
-            if (m.target(outgoing[k]) == b) along.push_back(outgoing[k]);
-        for (mesh_index k = start[b]; k < start[b + 1]; ++k)
-            if (m.target(outgoing[k]) == a) against.push_back(outgoing[k]);
-        if (along.front() != h || (!against.empty() && against.front() < h)) continue;  // judged already
-        const std::string edge = "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
-        const std::size_t total = along.size() + against.size();
-        if (total == 1)
-            return problem(status::invalid_mesh, edge + " is on the boundary: it belongs to face " +
-                                                     std::to_string(m.face_of[h]) + " only");
-        if (total > 2) {
-            std::vector<mesh_index> owners;
-            std::size_t i = 0, j = 0;  // merged in half-edge order, which is face order
-            while (i < along.size() || j < against.size()) {
-                const bool take_along = j == against.size() || (i < along.size() && along[i] < against[j]);
-                owners.push_back(m.face_of[take_along ? along[i++] : against[j++]]);
-            }
-            return problem(status::invalid_mesh, edge + " belongs to " + std::to_string(total) + " faces: " +
-                                                     list_of_faces(owners) + "; an edge of a closed surface belongs to two");
+        for (std::size_t h = 0; h < H; ++h) {
+            const mesh_index k = fill[m.corner_vertex[h]]++;
+            outgoing[k] = static_cast<mesh_index>(h);
+            bucket_end[k] = ends[h];
         }
-        if (along.size() == 2)
-            return problem(status::invalid_mesh, "faces " + std::to_string(m.face_of[along[0]]) + " and " +
-                                                     std::to_string(m.face_of[along[1]]) + " both run along " + edge +
-                                                     " from " + std::to_string(a) + " to " + std::to_string(b) +
-                                                     ": their orientations disagree");
-        m.twin[h] = against.front();
-        m.twin[against.front()] = static_cast<mesh_index>(h);
+    }
+    // Edges in the order of their first half-edge: a half-edge whose twin is not yet known finds
+    // it in its end's bucket; anything but exactly one of each direction is judged in full.
+    m.twin.assign(H, no_index);
+    for (std::size_t h = 0; h < H; ++h) {
+        if (m.twin[h] != no_index) continue;
+        const mesh_index a = m.corner_vertex[h];
+        const mesh_index b = ends[h];
+        mesh_index along = 0, against = 0, opposite = no_index;
+        for (mesh_index k = start[a]; k < start[a + 1]; ++k) along += bucket_end[k] == b;
+        for (mesh_index k = start[b]; k < start[b + 1]; ++k)
+            if (bucket_end[k] == a) {
+                ++against;
+                opposite = outgoing[k];
+            }
+        if (along != 1 || against != 1 || opposite < h)
+            return edge_problem(m, start, outgoing, ends, static_cast<mesh_index>(h));
+        m.twin[h] = opposite;
+        m.twin[opposite] = static_cast<mesh_index>(h);
     }
     m.edge_of.assign(H, no_index);
     m.edge_count = 0;
@@ -171,7 +197,6 @@ inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, c
     m.vertex_half_edge.assign(vertex_count, no_index);
     m.valence.assign(vertex_count, 0);
     m.interior.assign(vertex_count, 0);
-    std::vector<mesh_index> seen(H, 0);
     for (std::size_t v = 0; v < vertex_count; ++v) {
         const mesh_index out = start[v + 1] - start[v];
         if (out == 0) continue;
@@ -179,20 +204,25 @@ inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, c
         mesh_index steps = 0;
         mesh_index h = first;
         do {
-            seen[h] = 1;
             h = m.rotate_ccw(h);
             ++steps;
         } while (h != first && steps <= out);
         if (steps != out) {
-            mesh_index fans = 1;
-            for (mesh_index k = start[v]; k < start[v + 1]; ++k) {
-                if (seen[outgoing[k]]) continue;
+            std::vector<unsigned char> seen(out, 0);
+            const auto slot = [&](mesh_index g) {
+                mesh_index k = start[v];
+                while (outgoing[k] != g) ++k;
+                return k - start[v];
+            };
+            mesh_index fans = 0;
+            for (mesh_index k = 0; k < out; ++k) {
+                if (seen[k]) continue;
                 ++fans;
-                mesh_index g = outgoing[k];
+                mesh_index g = outgoing[start[v] + k];
                 do {
-                    seen[g] = 1;
+                    seen[slot(g)] = 1;
                     g = m.rotate_ccw(g);
-                } while (g != outgoing[k]);
+                } while (g != outgoing[start[v] + k]);
             }
             return problem(status::invalid_mesh, "vertex " + std::to_string(v) + " is not manifold: its faces form " +
                                                      std::to_string(fans) + " separate fans");

@@ -64,57 +64,79 @@ SUBMOMENTS_KERNEL_INLINE void add_node(const V& base, const V& x, const V& y, co
 }
 
 /// One block of tensor patches (B-spline order 3 or 4) starting at lane `first` of the chunk.
+/// The basis sums to 1 and its derivative to 0, so a contraction takes order - 1 products of
+/// differences to the last point: sum_j b_j P_j = P_last + sum_{j<last} b_j (P_j - P_last). The
+/// weights are folded into the derivative bases (w_a in u, w_b in v): every term of
+/// y_u z_v - y_v z_u has one derivative in each direction, so it comes out times w_a w_b.
 template <int order, int D, class V>
 SUBMOMENTS_KERNEL_INLINE void tensor_block(const patch_chunk<order * order>& chunk, int first,
                                            V (&sums)[solid_moment_count(2)], V& magnitude) {
     constexpr int G = tensor_nodes(order, D);
+    constexpr int L = order - 1;  // the last control point of a row or column
     const auto& rule = tensor_rule<order, G>::get();
-    // Along v: t[c][i][b] = sum_j P_ij b_j(v_b), and the derivatives for y and z.
-    V tx[order][G], ty[order][G], tyv[order][G], tz[order][G], tzv[order][G];
+    // Along v, column i: t[i][b] = sum_j P_ij b_j(v_b) for x, y, z, and w_b sum_j P_ij b_j'(v_b)
+    // for y and z; stored as differences to column L for the pass along u.
+    V tx[order][G], ty[order][G], tz[order][G], tyv[order][G], tzv[order][G];
     for (int i = 0; i < order; ++i) {
-        V px[order], py[order], pz[order];
-        for (int j = 0; j < order; ++j) {
-            load(px[j], &chunk.data[0][i + order * j][first]);
-            load(py[j], &chunk.data[1][i + order * j][first]);
-            load(pz[j], &chunk.data[2][i + order * j][first]);
+        V dx[L], dy[L], dz[L];
+        V lx, ly, lz;
+        load(lx, &chunk.data[0][i + order * L][first]);
+        load(ly, &chunk.data[1][i + order * L][first]);
+        load(lz, &chunk.data[2][i + order * L][first]);
+        for (int j = 0; j < L; ++j) {
+            V px, py, pz;
+            load(px, &chunk.data[0][i + order * j][first]);
+            load(py, &chunk.data[1][i + order * j][first]);
+            load(pz, &chunk.data[2][i + order * j][first]);
+            dx[j] = px - lx;
+            dy[j] = py - ly;
+            dz[j] = pz - lz;
         }
         for (int b = 0; b < G; ++b) {
-            V sx = rule.b[b][0] * px[0], sy = rule.b[b][0] * py[0], sz = rule.b[b][0] * pz[0];
-            V dy = rule.db[b][0] * py[0], dz = rule.db[b][0] * pz[0];
-            for (int j = 1; j < order; ++j) {
-                sx += rule.b[b][j] * px[j];
-                sy += rule.b[b][j] * py[j];
-                sz += rule.b[b][j] * pz[j];
-                dy += rule.db[b][j] * py[j];
-                dz += rule.db[b][j] * pz[j];
+            V sx = lx + rule.b[b][0] * dx[0], sy = ly + rule.b[b][0] * dy[0], sz = lz + rule.b[b][0] * dz[0];
+            V vy = rule.wdb[b][0] * dy[0], vz = rule.wdb[b][0] * dz[0];
+            for (int j = 1; j < L; ++j) {
+                sx += rule.b[b][j] * dx[j];
+                sy += rule.b[b][j] * dy[j];
+                sz += rule.b[b][j] * dz[j];
+                vy += rule.wdb[b][j] * dy[j];
+                vz += rule.wdb[b][j] * dz[j];
             }
             tx[i][b] = sx;
             ty[i][b] = sy;
             tz[i][b] = sz;
-            tyv[i][b] = dy;
-            tzv[i][b] = dz;
+            tyv[i][b] = vy;
+            tzv[i][b] = vz;
         }
     }
+    for (int i = 0; i < L; ++i)
+        for (int b = 0; b < G; ++b) {
+            tx[i][b] -= tx[L][b];
+            ty[i][b] -= ty[L][b];
+            tz[i][b] -= tz[L][b];
+            tyv[i][b] -= tyv[L][b];
+            tzv[i][b] -= tzv[L][b];
+        }
     // Along u, node by node.
     for (int a = 0; a < G; ++a) {
         for (int b = 0; b < G; ++b) {
-            V x = rule.b[a][0] * tx[0][b];
-            V y = rule.b[a][0] * ty[0][b];
-            V z = rule.b[a][0] * tz[0][b];
-            V yu = rule.db[a][0] * ty[0][b];
-            V zu = rule.db[a][0] * tz[0][b];
-            V yv = rule.b[a][0] * tyv[0][b];
-            V zv = rule.b[a][0] * tzv[0][b];
-            for (int i = 1; i < order; ++i) {
+            V x = tx[L][b] + rule.b[a][0] * tx[0][b];
+            V y = ty[L][b] + rule.b[a][0] * ty[0][b];
+            V z = tz[L][b] + rule.b[a][0] * tz[0][b];
+            V yv = tyv[L][b] + rule.b[a][0] * tyv[0][b];
+            V zv = tzv[L][b] + rule.b[a][0] * tzv[0][b];
+            V yu = rule.wdb[a][0] * ty[0][b];
+            V zu = rule.wdb[a][0] * tz[0][b];
+            for (int i = 1; i < L; ++i) {
                 x += rule.b[a][i] * tx[i][b];
                 y += rule.b[a][i] * ty[i][b];
                 z += rule.b[a][i] * tz[i][b];
-                yu += rule.db[a][i] * ty[i][b];
-                zu += rule.db[a][i] * tz[i][b];
                 yv += rule.b[a][i] * tyv[i][b];
                 zv += rule.b[a][i] * tzv[i][b];
+                yu += rule.wdb[a][i] * ty[i][b];
+                zu += rule.wdb[a][i] * tz[i][b];
             }
-            const V base = (rule.w[a] * rule.w[b]) * (yu * zv - yv * zu);
+            const V base = yu * zv - yv * zu;
             add_node<D>(base, x, y, z, sums, magnitude);
         }
     }

@@ -56,11 +56,13 @@ private:
     }
 };
 
-/// The B-spline piece of `order` and its derivative at G Gauss nodes, and the weights, in double.
+/// The B-spline piece of `order` and its derivative at G Gauss nodes, the weights, and the
+/// derivative times the weight, in double.
 template <int order, int G>
 struct tensor_rule {
     double b[G][order];
     double db[G][order];
+    double wdb[G][order];
     double w[G];
 
     static const tensor_rule& get() {
@@ -84,6 +86,7 @@ private:
                 }
                 r.b[g][i] = static_cast<double>(v / piece::denominator);
                 r.db[g][i] = static_cast<double>(dv / piece::denominator);
+                r.wdb[g][i] = static_cast<double>(dv / piece::denominator * gl.weight[g]);
             }
             r.w[g] = static_cast<double>(gl.weight[g]);
         }

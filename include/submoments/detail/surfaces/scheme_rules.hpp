@@ -42,17 +42,10 @@ struct catmull_clark_rules {
     /// Per vertex: valence 4, interior, all four faces quads.
     static std::vector<unsigned char> regular_vertices(const mesh_topology& m) {
         std::vector<unsigned char> r(m.vertex_count, 0);
-        for (mesh_index v = 0; v < m.vertex_count; ++v) {
-            if (!m.interior[v] || m.valence[v] != 4) continue;
-            const mesh_index first = m.vertex_half_edge[v];
-            bool quads = true;
-            mesh_index h = first;
-            do {
-                quads = quads && m.face_size(m.face_of[h]) == 4;
-                h = m.rotate_ccw(h);
-            } while (h != first);
-            r[v] = quads ? 1 : 0;
-        }
+        for (mesh_index v = 0; v < m.vertex_count; ++v) r[v] = m.interior[v] && m.valence[v] == 4;
+        for (std::size_t f = 0; f < m.face_count(); ++f)
+            if (m.face_size(f) != 4)
+                for (mesh_index h = m.face_start[f]; h < m.face_start[f + 1]; ++h) r[m.corner_vertex[h]] = 0;
         return r;
     }
     static bool regular(const mesh_topology& m, const std::vector<unsigned char>& rv, mesh_index f) {

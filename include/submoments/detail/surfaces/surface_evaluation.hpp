@@ -16,9 +16,12 @@
 
 #include <array>
 #include <cstddef>
+#include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "../../mesh.hpp"
 #include "../../status.hpp"
 #include "extraordinary_operator.hpp"
 #include "extraordinary_series.hpp"
@@ -45,11 +48,27 @@ struct surface_local_moments {
 /// The most local refinement steps before every irregular piece lies around an isolated centre.
 inline constexpr int max_isolation_steps = 3;
 
-/// The operators of the valences met so far, built when first needed.
+/// The operators in double of every valence up to max_surface_valence, each built once for the
+/// program when first needed (thread-safe), since building one costs as much as integrating
+/// some hundred patches.
+template <class Rules>
+const extraordinary_operator<double>& shared_operator(int n) {
+    static std::once_flag once[max_surface_valence + 1];
+    static extraordinary_operator<double> built[max_surface_valence + 1];
+    const auto k = static_cast<std::size_t>(n);
+    std::call_once(once[k], [k] { built[k] = build_extraordinary_operator<Rules, double>(static_cast<int>(k)); });
+    return built[k];
+}
+
+/// The operators of the valences met so far: the shared ones in double, built per call for
+/// exact types.
 template <class Rules, class C>
 class operator_cache {
 public:
     const extraordinary_operator<C>& get(int n) {
+        if constexpr (std::is_same_v<C, double>) {
+            if (n <= max_surface_valence) return shared_operator<Rules>(n);
+        }
         if (static_cast<std::size_t>(n) >= built_.size()) built_.resize(static_cast<std::size_t>(n) + 1);
         auto& slot = built_[static_cast<std::size_t>(n)];
         if (slot.valence == 0) slot = build_extraordinary_operator<Rules, C>(n);
