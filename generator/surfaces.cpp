@@ -7,6 +7,7 @@
 // it must then match the limit points of a third step (45 lattice points), exactly.
 
 #include "surfaces.hpp"
+#include "surface_forms.hpp"
 
 #include <submoments/detail/surfaces/local_models.hpp>
 #include <submoments/detail/surfaces/loop_refinement.hpp>
@@ -225,6 +226,9 @@ std::string loop_patch_basis() {
 std::vector<surface_table> surface_tables() {
     std::vector<surface_table> tables;
     tables.push_back({"loop_patch_basis.hpp", loop_patch_basis()});
+    tables.push_back({"catmull_clark_volume_forms.hpp", volume_forms_header("catmull-clark", {3, 5, 6})});
+    tables.push_back({"loop_volume_forms.hpp", volume_forms_header("loop", {3, 4})});
+    tables.push_back({"doo_sabin_volume_forms.hpp", volume_forms_header("doo-sabin", {3, 6})});
     return tables;
 }
 

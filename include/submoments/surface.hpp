@@ -16,12 +16,17 @@
 ///
 /// **Precision.** float is computed in double and rounded once; double to about 1e-14 of the
 /// body's moments, about a reference point near the mesh, so far from the origin too.
-/// mpq_class (with <submoments/rational.hpp>) is exact, no rounding anywhere, when every piece
-/// is regular (every vertex of valence 4 among quads for Catmull-Clark, 6 for Loop; Doo-Sabin:
-/// every vertex of valence 4 among quads); an exact call on a mesh with extraordinary vertices or
-/// faces returns status::unsupported_mesh with a sentence naming the valence. Loop's and
-/// Doo-Sabin's weights are rational only for valences and face sizes 3, 4 and 6: elsewhere an
-/// exact call returns status::irrational_weights, naming the vertex or face.
+/// mpq_class (with <submoments/rational.hpp>) is exact, no rounding anywhere:
+/// - every moment when every piece of the surface is regular (every vertex of valence 4 among
+///   quads for Catmull-Clark and Doo-Sabin, of valence 6 for Loop);
+/// - around extraordinary vertices (Doo-Sabin: faces that are not quads) the volume,
+///   surface_moments<0>, from generated forms (tables/surfaces/*_volume_forms.hpp) for
+///   Catmull-Clark valences 3, 5 and 6 (4 is regular), Loop valences 3 and 4, Doo-Sabin faces of
+///   3 and 6 corners (all of Loop's and Doo-Sabin's rational ones);
+/// - otherwise (a valence beyond those tables, or the moments of degree 1 and 2 around an
+///   extraordinary piece) status::unsupported_mesh, with a sentence that names the valence.
+/// Loop's and Doo-Sabin's weights are rational only for valences and face sizes 3, 4 and 6:
+/// elsewhere an exact call returns status::irrational_weights, naming the vertex or face.
 ///
 /// **Allocation.** The calls allocate (the mesh's connectivity, the local refinement near
 /// extraordinary vertices); nothing throws but std::bad_alloc.

@@ -67,8 +67,8 @@ def main():
         check(r["centroid"] == ["0", "0", "0"], "the exact centroid: " + str(r["centroid"]))
         code, out, err = run(program, "--scheme", "loop", "--exact", "-",
                              stdin="v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n")
-        check(code == 2 and "there is no exact rational answer" not in err and err.count("\n") == 1,
-              "a tetrahedron (valence 3, rational) under Loop exactly: one line: " + err)
+        check(code == 2 and "exact first and second moments around an extraordinary vertex of valence 3" in err
+              and err.count("\n") == 1, "a tetrahedron (valence 3, rational) under Loop exactly: one line: " + err)
         code, out, err = run(program, "--scheme", "loop", "--exact", "-",
                              stdin="v 0 0 1\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nv 1 1 -1\nv -1 1 -1\nv -1 -1 -1\n"
                                    "v 1 -1 -1\nv 0 0 -2\n" + "".join(

@@ -41,7 +41,7 @@ std::vector<mpq_class> newton_cotes(int n) {
     std::vector<mpq_class> b(size);
     for (int e = 0; e < size; ++e) {
         for (int k = 0; k < size; ++k) {
-            mpq_class x(k, n), p = 1;
+            mpq_class x = mpq_class(k) / n, p = 1;
             for (int i = 0; i < e; ++i) p *= x;
             a[e][k] = p;
         }
@@ -100,7 +100,7 @@ moments10 direct_tensor_torus(const test_mesh<mpq_class>& torus, int m, int n, i
     std::vector<std::vector<mpq_class>> basis(nodes + 1), slope(nodes + 1);
     for (int k = 0; k <= nodes; ++k)
         for (int a = 0; a <= degree; ++a) {
-            const mpq_class t = mpq_class(k, nodes) + degree - a;  // the piece of control point a
+            const mpq_class t = mpq_class(k) / nodes + degree - a;  // the piece of control point a
             basis[k].push_back(cox_de_boor(degree, t));
             slope[k].push_back(cox_de_boor_derivative(degree, t));
         }
@@ -143,7 +143,7 @@ moments10 direct_loop_torus(const test_mesh<mpq_class>& torus, int m, int n) {
     for (int a = 0; a <= ns; ++a)
         for (int c = 0; c <= nt; ++c) {
             node k;
-            const mpq_class u(a, ns), v = (1 - u) * mpq_class(c, nt);
+            const mpq_class u = mpq_class(a) / ns, v = (1 - u) * mpq_class(c) / nt;
             k.weight = ws[a] * wt[c] * (1 - u);
             for (int p = 0; p < 12; ++p)
                 for (int t = 0, d = 0; d <= 4; ++d)
@@ -444,4 +444,56 @@ TEST_CASE("surface: float coordinates are computed in double and rounded once") 
     REQUIRE(b);
     static_assert(std::is_same_v<std::decay_t<decltype((*b)(0, 0, 0))>, float>, "float in, float out");
     CHECK((*b)(2, 0, 0) == static_cast<float>((*a)(2, 0, 0)));
+}
+
+TEST_CASE("surface: exact volumes around extraordinary vertices, invariant under subdivision exactly") {
+    const auto check = [](auto scheme, const test_mesh<mpq_class>& m) {
+        const auto exact = submoments::surface_moments<0>(scheme, m.vertices, m.faces);
+        INFO(exact.message());
+        REQUIRE(exact);
+        const auto d = surface_test::converted<double>(m);
+        const auto approx = submoments::surface_moments<0>(scheme, d.vertices, d.faces);
+        REQUIRE(approx);
+        CHECK((*exact)(0, 0, 0).get_d() == Approx((*approx)(0, 0, 0)).epsilon(1e-14));
+        const auto once = submoments::subdivide_surface(scheme, m.vertices, m.faces);
+        REQUIRE(once);
+        const auto after = submoments::surface_moments<0>(scheme, once->vertices, once->faces());
+        REQUIRE(after);
+        CHECK((*after)(0, 0, 0) == (*exact)(0, 0, 0));
+        // a rotation from the Pythagorean triple (3, 4, 5) and a shift: the same volume, exactly
+        const auto moved_mesh = surface_test::mapped(
+            m, {{{mpq_class(3, 5), mpq_class(-4, 5), 0}, {mpq_class(4, 5), mpq_class(3, 5), 0}, {0, 0, 1}}},
+            {mpq_class(1, 3), 2, mpq_class(-5, 7)});
+        CHECK((*submoments::surface_moments<0>(scheme, moved_mesh.vertices, moved_mesh.faces))(0, 0, 0) == (*exact)(0, 0, 0));
+        return (*exact)(0, 0, 0);
+    };
+    const auto brick = surface_test::box<mpq_class>(1, mpq_class(3, 2), mpq_class(3, 4));
+    check(submoments::catmull_clark, brick);                                           // valence 3
+    CHECK(check(submoments::doo_sabin, surface_test::box<mpq_class>()) == mpq_class(6241, 9920));  // triangles
+    check(submoments::loop, surface_test::octahedron<mpq_class>());                    // valence 4
+    test_mesh<mpq_class> tetrahedron;
+    tetrahedron.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tetrahedron.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    check(submoments::loop, tetrahedron);           // valence 3
+    check(submoments::catmull_clark, tetrahedron);  // valence 3 and the triangles' points
+    test_mesh<mpq_class> prism;                     // hexagonal caps: a Doo-Sabin face of 6
+    const int corner[6][2] = {{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}};
+    std::vector<int> bottom, top;
+    for (int k = 0; k < 6; ++k) {
+        prism.vertices.push_back({corner[k][0], corner[k][1], 0});
+        prism.vertices.push_back({corner[k][0], corner[k][1], 1});
+        bottom.insert(bottom.begin(), 2 * k);
+        top.push_back(2 * k + 1);
+        prism.faces.push_back({2 * k, 2 * ((k + 1) % 6), 2 * ((k + 1) % 6) + 1, 2 * k + 1});
+    }
+    prism.faces.push_back(bottom);
+    prism.faces.push_back(top);
+    check(submoments::doo_sabin, prism);
+    check(submoments::catmull_clark, prism);  // valence 6 from the hexagons
+    // beyond the tables, and the moments of higher degree: a status that says so
+    const auto first = submoments::surface_moments<1>(submoments::catmull_clark, brick.vertices, brick.faces);
+    CHECK(first.status() == submoments::status::unsupported_mesh);
+    CHECK(std::string(first.message()) ==
+          "exact first and second moments around an extraordinary vertex of valence 3 are not available (the exact "
+          "volume is: surface_moments<0>); use double");
 }

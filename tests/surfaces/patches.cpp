@@ -62,7 +62,7 @@ void compare_quadrature_with_exact() {
         std::array<std::array<double, 3>, P> net;
         for (int k = 0; k < P; ++k)
             for (int a = 0; a < 3; ++a) {
-                exact_net[k][a] = mpq_class(coordinate(random), 16);
+                exact_net[k][a] = mpq_class(coordinate(random)) / 16;
                 net[k][a] = exact_net[k][a].get_d();
             }
         patch_accumulator<S, 2, double> fast;
@@ -73,7 +73,9 @@ void compare_quadrature_with_exact() {
         mpq_class e[10], unused;
         fast.result(m, magnitude);
         exact.result(e, unused);
-        for (int mu = 0; mu < 10; ++mu) {
+        // the volume's field differs (x n_x in double, the cone field exactly): per patch only the
+        // others compare; closed surfaces compare the volumes (moments.cpp)
+        for (int mu = 1; mu < 10; ++mu) {
             INFO("moment " << mu);
             CHECK(m[mu] == Approx(11 * e[mu].get_d()).epsilon(1e-13).margin(1e-12 * magnitude));
         }
@@ -82,7 +84,7 @@ void compare_quadrature_with_exact() {
 
 }  // namespace
 
-TEST_CASE("surface: quadrature equals exact integration, patch by patch") {
+TEST_CASE("surface: quadrature equals exact integration, patch by patch (degrees 1 and 2)") {
     compare_quadrature_with_exact<patch_shape::bicubic>();
     compare_quadrature_with_exact<patch_shape::biquadratic>();
     compare_quadrature_with_exact<patch_shape::loop_triangle>();

@@ -54,6 +54,16 @@ bivariate<T> derivative(const bivariate<T>& f, bool along_u) {
 }
 
 template <class T>
+bivariate<T> sum(const bivariate<T>& f, const bivariate<T>& g) {
+    bivariate<T> h(f.du > g.du ? f.du : g.du, f.dv > g.dv ? f.dv : g.dv);
+    for (int b = 0; b <= f.dv; ++b)
+        for (int a = 0; a <= f.du; ++a) h.at(a, b) += f.at(a, b);
+    for (int b = 0; b <= g.dv; ++b)
+        for (int a = 0; a <= g.du; ++a) h.at(a, b) += g.at(a, b);
+    return h;
+}
+
+template <class T>
 bivariate<T> difference(const bivariate<T>& f, const bivariate<T>& g) {
     bivariate<T> h(f.du > g.du ? f.du : g.du, f.dv > g.dv ? f.dv : g.dv);
     for (int b = 0; b <= f.dv; ++b)
@@ -138,17 +148,25 @@ bivariate<T> loop_coordinate(const Net& net, int axis) {
 }
 
 /// Adds the patch's M_{p,q,r}, p + q + r <= D, in the order of solid_moment_index, to `sums`,
-/// from its coordinates as polynomials.
+/// from its coordinates as polynomials. The volume with the cone field X / 3, whose flux
+/// (1/3) det(X, X_u, X_v) the forms of exact_volume_forms.hpp also use, so that the pieces
+/// around extraordinary vertices add to the regular ones; the other moments with the field
+/// (x^{p+1} y^q z^r / (p + 1), 0, 0) (only meshes without such pieces have them exactly).
 template <int D, class T>
 void add_exact_patch(const bivariate<T>& x, const bivariate<T>& y, const bivariate<T>& z, bool triangle,
                      T (&sums)[solid_moment_count(2)]) {
-    const bivariate<T> normal_x = difference(product(derivative(y, true), derivative(z, false)),
-                                             product(derivative(y, false), derivative(z, true)));
-    const bivariate<T> g = product(x, normal_x);  // x n_x: the volume's integrand
+    const bivariate<T> xu = derivative(x, true), xv = derivative(x, false);
+    const bivariate<T> yu = derivative(y, true), yv = derivative(y, false);
+    const bivariate<T> zu = derivative(z, true), zv = derivative(z, false);
+    const bivariate<T> normal_x = difference(product(yu, zv), product(yv, zu));
+    const bivariate<T> normal_y = difference(product(zu, xv), product(zv, xu));
+    const bivariate<T> normal_z = difference(product(xu, yv), product(xv, yu));
+    const bivariate<T> g = product(x, normal_x);  // x n_x: the integrand of the x field
     const pairing<T> with_g(g, D * x.du, D * x.dv, triangle);
     bivariate<T> one(0, 0);
     one.at(0, 0) = 1;
-    sums[0] += with_g(one);
+    const bivariate<T> cone = sum(sum(g, product(y, normal_y)), product(z, normal_z));  // det(X, X_u, X_v)
+    sums[0] += pairing<T>(cone, 0, 0, triangle)(one) / T(3);
     if constexpr (D >= 1) {
         sums[1] += with_g(x) / T(2);
         sums[2] += with_g(y);

@@ -117,6 +117,13 @@ struct extraordinary_operator {
     std::size_t annulus_count = 0;
     std::vector<mesh_index> nets;  ///< annulus_count x net_size, indices into the rows
     std::vector<mesh_index> signature;
+    /// The configuration's symmetry: rotation[k] is the index of the vertex that takes the place
+    /// of vertex k when the configuration starts one sector (or corner) further round; forms of
+    /// the centre's region are invariant under it.
+    std::vector<mesh_index> rotation;
+    /// The configuration's first `closed_size` vertices (the centre's ring) are combinations of
+    /// the same vertices only: rows[r][k] = 0 for r < closed_size <= k.
+    std::size_t closed_size = 0;
     bool ok = false;
 };
 
@@ -147,6 +154,15 @@ extraordinary_operator<W> build_extraordinary_operator(int n) {
     if (!c0.closed) return op;
     op.signature = c0.signature;
     op.config_size = c0.vertices.size();
+    {
+        const mesh_index turned = face_center ? coarse.next(start) : coarse.rotate_ccw(start);
+        const configuration c = canonical_configuration(coarse, turned, face_center, Rules::config_rounds, slot);
+        if (c.vertices.size() != op.config_size) return op;
+        std::vector<mesh_index> where(coarse.vertex_count, no_index);
+        for (std::size_t k = 0; k < c0.vertices.size(); ++k) where[c0.vertices[k]] = static_cast<mesh_index>(k);
+        op.rotation.resize(op.config_size);
+        for (std::size_t k = 0; k < op.config_size; ++k) op.rotation[k] = where[c.vertices[k]];
+    }
 
     mesh_topology fine;
     stencil_table<W> s;
@@ -196,6 +212,17 @@ extraordinary_operator<W> build_extraordinary_operator(int n) {
             const mesh_index k = column[s.source[e]];
             if (k == no_index) return op;
             op.rows[r * op.config_size + k] += s.weight[e];
+        }
+    }
+    // The closed ring: the vertices found before the last round.
+    op.closed_size = op.config_size;
+    for (std::size_t size = 1; size < op.config_size; ++size) {
+        bool closed = true;
+        for (std::size_t r = 0; r < size && closed; ++r)
+            for (std::size_t k = size; k < op.config_size && closed; ++k) closed = op.rows[r * op.config_size + k] == 0;
+        if (closed) {
+            op.closed_size = size;
+            break;
         }
     }
     op.ok = true;

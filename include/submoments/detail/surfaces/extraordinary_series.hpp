@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../numeric/math.hpp"
+#include "exact_volume_forms.hpp"
 #include "extraordinary_operator.hpp"
 #include "local_refinement.hpp"
 #include "surface_number.hpp"
@@ -29,6 +30,8 @@ inline constexpr int max_series_levels = 400;
 
 template <class Rules, class C>
 class operator_cache;
+template <class Rules>
+const extraordinary_operator<double>& shared_operator(int n);
 
 /// Adds the pieces around every centre (start half-edges of their configurations) to `sum`.
 /// Double: the series. Exact: false with a message (the exact pieces are in exact_forms.hpp).
@@ -39,15 +42,33 @@ bool add_extraordinary_pieces(const positioned_mesh<C>& mesh, const std::vector<
     constexpr bool face_center = !Rules::elements_are_faces;
     const mesh_topology& m = mesh.topology;
     if constexpr (surface_number<C>::exact) {
-        const mesh_index start = centers.front();
-        message = std::string("exact moments around an extraordinary ") + (face_center ? "face" : "vertex") +
-                  " (here of " + (face_center ? "size " : "valence ") +
-                  std::to_string(face_center ? m.face_size(m.face_of[start]) : m.valence[m.origin(start)]) +
-                  ") are not available";
+        // The volume from the generated forms; the first and second moments have none.
         (void)operators;
         (void)scale;
-        (void)sum;
-        return false;
+        const char* what = face_center ? "face" : "vertex";
+        const char* of = face_center ? " with " : " of valence ";
+        std::vector<mesh_index> slot(m.vertex_count, no_index);
+        std::vector<std::array<C, 3>> p;
+        for (mesh_index start : centers) {
+            const int n = static_cast<int>(face_center ? m.face_size(m.face_of[start]) : m.valence[m.origin(start)]);
+            const std::string where = std::string(what) + of + std::to_string(n) + (face_center ? " corners" : "");
+            if (D > 0) {
+                message = "exact first and second moments around an extraordinary " + where +
+                          " are not available (the exact volume is: surface_moments<0>); use double";
+                return false;
+            }
+            if (!has_volume_form<Rules>(n)) {
+                message = std::string("the exact volume around an extraordinary ") + where + " is not in the tables (" +
+                          Rules::name + ": " + volume_form_valences<Rules>() + "); use double";
+                return false;
+            }
+            const auto terms = volume_form_terms<Rules, C>(n, shared_operator<Rules>(n).rotation);
+            const configuration c = canonical_configuration(m, start, face_center, Rules::config_rounds, slot);
+            p.resize(c.vertices.size());
+            for (std::size_t k = 0; k < p.size(); ++k) p[k] = mesh.points[c.vertices[k]];
+            sum.add_volume(form_volume(terms, p));
+        }
+        return true;
     } else {
         std::vector<mesh_index> slot(m.vertex_count, no_index);
         std::vector<std::array<double, 3>> p, q;

@@ -106,6 +106,9 @@ public:
 
     std::size_t patches() const { return patches_; }
 
+    /// Adds the volume of a piece that is not a patch (exact_volume_forms.hpp).
+    void add_volume(const C& v) { sums_[0] += v; }
+
     void result(C (&m)[solid_moment_count(D)], C& magnitude) {
         for (int mu = 0; mu < solid_moment_count(D); ++mu) m[mu] = sums_[mu];
         magnitude = 0;
