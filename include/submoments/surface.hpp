@@ -94,12 +94,24 @@ constexpr void check_surface_call() {
     check_surface_coordinate<vertex_coordinate_t<Vertices>>();
 }
 
-/// The moments about the reference point, or the problem.
-template <class Scheme, int D, class Vertices, class Faces>
-auto surface_local(const Vertices& vertices, const Faces& faces) {
+/// The workspace of this thread (floating point), or a fresh one (exact types, whose numbers
+/// would otherwise live as long as the thread).
+template <class C, class F>
+auto with_workspace(F&& f) {
+    if constexpr (surface_number<C>::exact) {
+        surface_workspace<C> fresh;
+        return f(fresh);
+    } else {
+        thread_local surface_workspace<C> kept;
+        return f(kept);
+    }
+}
+
+template <class Scheme, int D, class Vertices, class Faces, class C>
+surface_local_moments<C, D> surface_local_in(const Vertices& vertices, const Faces& faces, surface_workspace<C>& work) {
     using T = vertex_coordinate_t<Vertices>;
-    using C = surface_compute_t<T>;
-    auto input = prepare_mesh(vertices, faces, limits_of<Scheme>());
+    prepared_mesh<C>& input = work.input;
+    prepare_mesh(vertices, faces, limits_of<Scheme>(), input, work.scratch);
     surface_local_moments<C, D> r;
     if (!input.problem && surface_number<T>::exact) {
         if constexpr (std::is_same_v<Scheme, loop_scheme>) input.problem = loop_weights_rational(input.mesh.topology);
@@ -111,9 +123,17 @@ auto surface_local(const Vertices& vertices, const Faces& faces) {
         r.message = std::move(input.problem.sentence);
         return r;
     }
-    r = evaluate_surface<typename Scheme::rules, D, C>(std::move(input.mesh), input.scale);
+    r = evaluate_surface<typename Scheme::rules, D, C>(input.mesh, input.scale);
     r.reference = input.reference;
     return r;
+}
+
+/// The moments about the reference point, or the problem.
+template <class Scheme, int D, class Vertices, class Faces>
+auto surface_local(const Vertices& vertices, const Faces& faces) {
+    using T = vertex_coordinate_t<Vertices>;
+    using C = surface_compute_t<T>;
+    return with_workspace<C>([&](surface_workspace<C>& work) { return surface_local_in<Scheme, D>(vertices, faces, work); });
 }
 
 }  // namespace detail

@@ -6,8 +6,8 @@
 // first, lambda the subdominant eigenvalue of the local subdivision matrix (at most about
 // 0.66 for Catmull-Clark, 0.5 for Doo-Sabin, 0.6 for Loop at the valences taken), so its
 // flux, whose integrand is bounded by the size of the body about the reference point, falls
-// like lambda^(2k); the sum stops when the configuration is 2^-31 of the body's size, where
-// what is left is below 2^-62 of the body's moments.
+// like lambda^(2k); the sum stops when the configuration is 2^-28 of the body's size, where
+// what is left is below 2^-56 of the body's moments (the last bits of double are 2^-53).
 
 #include <array>
 #include <cstddef>
@@ -24,7 +24,7 @@
 namespace submoments::detail {
 
 /// The relative size of a configuration at which the series stops.
-inline constexpr double series_end = 0x1p-31;
+inline constexpr double series_end = 0x1p-28;
 /// A bound on the levels, whatever the input (a degenerate one that does not shrink).
 inline constexpr int max_series_levels = 400;
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "local_refinement.hpp"
@@ -25,17 +26,20 @@ struct prepared_mesh {
     C scale = 0;  ///< the largest |coordinate - reference| (floating point; 0 when exact)
 };
 
-template <class Vertices, class Faces>
-prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> prepare_mesh(const Vertices& vertices,
-                                                                               const Faces& faces,
-                                                                               const mesh_limits& limits) {
+/// Checks the mesh into `r`, whose arrays (and the scratch's) are reused: a caller that keeps
+/// them between calls allocates nothing once they have grown.
+template <class Vertices, class Faces, class C>
+void prepare_mesh(const Vertices& vertices, const Faces& faces, const mesh_limits& limits, prepared_mesh<C>& r,
+                  validation_scratch& scratch) {
     using T = vertex_coordinate_t<Vertices>;
     using number = surface_number<T>;
-    using C = typename number::compute;
-    prepared_mesh<C> r;
+    static_assert(std::is_same_v<C, typename number::compute>, "the arithmetic of the coordinates");
+    r.problem = {};
+    r.scale = 0;
+    r.reference = {};
     const vertex_access<Vertices> points(vertices);
-    r.problem = validate_mesh(faces, points.size(), limits, r.mesh.topology);
-    if (r.problem) return r;
+    r.problem = validate_mesh(faces, points.size(), limits, r.mesh.topology, scratch);
+    if (r.problem) return;
     const mesh_topology& m = r.mesh.topology;
     for (mesh_index v = 0; v < m.vertex_count; ++v) {
         if (m.valence[v] == 0) continue;
@@ -43,7 +47,7 @@ prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> prepare_mesh(con
             if (!number::finite(C(points.coordinate(v, axis)))) {
                 r.problem = problem(status::non_finite_input,
                                     "vertex " + std::to_string(v) + " has a coordinate that is not finite");
-                return r;
+                return;
             }
     }
     r.mesh.points.assign(m.vertex_count, std::array<C, 3>{});
@@ -76,7 +80,25 @@ prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> prepare_mesh(con
         }
         if (!math::isfinite(r.scale)) r.problem = problem(status::non_finite_input, "the mesh is too large for double");
     }
+}
+
+template <class Vertices, class Faces>
+prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> prepare_mesh(const Vertices& vertices,
+                                                                               const Faces& faces,
+                                                                               const mesh_limits& limits) {
+    prepared_mesh<surface_compute_t<vertex_coordinate_t<Vertices>>> r;
+    validation_scratch scratch;
+    prepare_mesh(vertices, faces, limits, r, scratch);
     return r;
 }
+
+/// The arrays of the mesh being evaluated, one set per thread for floating point, kept between
+/// calls so that a program that evaluates many meshes does not allocate (and fault in) them
+/// every time.
+template <class C>
+struct surface_workspace {
+    prepared_mesh<C> input;
+    validation_scratch scratch;
+};
 
 }  // namespace submoments::detail

@@ -55,6 +55,17 @@ struct mesh_topology {
     }
 };
 
+/// Numbers the undirected edges (edge_of, edge_count) in the order of their first half-edge.
+inline void number_edges(mesh_topology& m) {
+    const std::size_t H = m.half_edge_count();
+    m.edge_of.assign(H, no_index);
+    m.edge_count = 0;
+    for (std::size_t h = 0; h < H; ++h) {
+        const mesh_index t = m.twin[h];
+        m.edge_of[h] = t != no_index && t < h ? m.edge_of[t] : m.edge_count++;
+    }
+}
+
 /// Twins, edges, valences and fans of a mesh whose face_start and corner_vertex are set, with
 /// `vertex_count` vertices: for the library's own meshes (local pieces, refined meshes), which
 /// may have a boundary but are otherwise manifold and consistently oriented by construction.
@@ -85,12 +96,7 @@ inline void connect_topology(mesh_topology& m, mesh_index vertex_count) {
                 break;
             }
     }
-    m.edge_of.assign(H, no_index);
-    m.edge_count = 0;
-    for (std::size_t h = 0; h < H; ++h) {
-        const mesh_index t = m.twin[h];
-        m.edge_of[h] = t != no_index && t < h ? m.edge_of[t] : m.edge_count++;
-    }
+    number_edges(m);
     m.vertex_half_edge.assign(vertex_count, no_index);
     m.valence.assign(vertex_count, 0);
     m.interior.assign(vertex_count, 0);

@@ -34,6 +34,11 @@ struct mesh_problem {
 
 inline mesh_problem problem(submoments::status s, std::string sentence) { return {s, std::move(sentence)}; }
 
+/// The checks' own arrays, kept by the caller between calls so that their memory is reused.
+struct validation_scratch {
+    std::vector<mesh_index> last_face, ends, start, outgoing, bucket_end, fill;
+};
+
 inline std::string list_of_faces(const std::vector<mesh_index>& faces) {
     std::string s;
     for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -46,7 +51,8 @@ inline std::string list_of_faces(const std::vector<mesh_index>& faces) {
 /// Reads the faces into `m` (face_start, corner_vertex) with the checks of step 2 of mesh.hpp,
 /// and those of step 3 (the scheme's face limits).
 template <class Faces>
-mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh_limits& limits, mesh_topology& m) {
+mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh_limits& limits, mesh_topology& m,
+                        validation_scratch& scratch) {
     using access = face_access<Faces>;
     using index = typename access::index_type;
     const access a(faces);
@@ -59,7 +65,8 @@ mesh_problem read_faces(const Faces& faces, std::size_t vertex_count, const mesh
     m.face_start.reserve(a.size() + 1);
     m.corner_vertex.clear();
     m.corner_vertex.reserve(4 * a.size());
-    std::vector<mesh_index> last_face(vertex_count, no_index);  // repeated indices in O(size)
+    std::vector<mesh_index>& last_face = scratch.last_face;  // repeated indices in O(size)
+    last_face.assign(vertex_count, no_index);
     mesh_problem found;
     a.for_each_face([&](std::size_t f, const index* corners, std::size_t count, bool negative) {
         const auto face = [f] { return "face " + std::to_string(f); };
@@ -143,12 +150,14 @@ inline mesh_problem edge_problem(const mesh_topology& m, const std::vector<mesh_
 
 /// Steps 4 and 5 of mesh.hpp on faces read by read_faces: the edges, the fans and valences;
 /// on success `m` is connected (twins, edges, valences; every used vertex interior).
-inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, const mesh_limits& limits) {
+inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, const mesh_limits& limits,
+                                    validation_scratch& scratch) {
     const std::size_t faces = m.face_count();
     const std::size_t H = m.half_edge_count();
     m.vertex_count = vertex_count;
     m.face_of.resize(H);
-    std::vector<mesh_index> ends(H);  // the vertex each half-edge runs to
+    std::vector<mesh_index>& ends = scratch.ends;  // the vertex each half-edge runs to
+    ends.resize(H);
     for (std::size_t f = 0; f < faces; ++f) {
         const mesh_index first = m.face_start[f], last = m.face_start[f + 1] - 1;
         for (mesh_index h = first; h <= last; ++h) {
@@ -156,43 +165,63 @@ inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, c
             ends[h] = m.corner_vertex[h == last ? first : h + 1];
         }
     }
-    std::vector<mesh_index> start(vertex_count + std::size_t{1}, 0);
+    std::vector<mesh_index>& start = scratch.start;
+    start.assign(vertex_count + std::size_t{1}, 0);
     for (std::size_t h = 0; h < H; ++h) ++start[m.corner_vertex[h] + std::size_t{1}];
     for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-    std::vector<mesh_index> outgoing(H), bucket_end(H);  // per vertex: its half-edges and where they end
+    std::vector<mesh_index>& outgoing = scratch.outgoing;  // per vertex: its half-edges
+    std::vector<mesh_index>& bucket_end = scratch.bucket_end;  // and where they end
+    outgoing.resize(H);
+    bucket_end.resize(H);
     {
-        std::vector<mesh_index> fill(start.begin(), start.end() - 1);
+        std::vector<mesh_index>& fill = scratch.fill;
+        fill.assign(start.begin(), start.end() - 1);
         for (std::size_t h = 0; h < H; ++h) {
             const mesh_index k = fill[m.corner_vertex[h]]++;
             outgoing[k] = static_cast<mesh_index>(h);
             bucket_end[k] = ends[h];
         }
     }
-    // Edges in the order of their first half-edge: a half-edge whose twin is not yet known finds
-    // it in its end's bucket; anything but exactly one of each direction is judged in full.
+    // Edges: a half-edge a -> b whose twin is not yet known finds the one b -> a in b's bucket,
+    // which must be alone and not yet taken (a second a -> b would find it taken). On the first
+    // failure the edges are judged again in full, in the order of their first half-edge, so
+    // that the sentence names the first offending edge.
     m.twin.assign(H, no_index);
+    const auto first_edge_problem = [&] {
+        for (std::size_t h = 0; h < H; ++h) {
+            const mesh_index a = m.corner_vertex[h];
+            const mesh_index b = ends[h];
+            mesh_index along = 0, against = 0, first_along = no_index, first_against = no_index;
+            for (mesh_index k = start[a]; k < start[a + 1]; ++k)
+                if (bucket_end[k] == b) {
+                    ++along;
+                    if (first_along == no_index || outgoing[k] < first_along) first_along = outgoing[k];
+                }
+            for (mesh_index k = start[b]; k < start[b + 1]; ++k)
+                if (bucket_end[k] == a) {
+                    ++against;
+                    if (first_against == no_index || outgoing[k] < first_against) first_against = outgoing[k];
+                }
+            if (first_along != h || (first_against != no_index && first_against < h)) continue;  // judged at its first
+            if (along != 1 || against != 1) return edge_problem(m, start, outgoing, ends, static_cast<mesh_index>(h));
+        }
+        return problem(status::invalid_mesh, "the mesh's edges are inconsistent");  // not reached
+    };
     for (std::size_t h = 0; h < H; ++h) {
         if (m.twin[h] != no_index) continue;
         const mesh_index a = m.corner_vertex[h];
         const mesh_index b = ends[h];
-        mesh_index along = 0, against = 0, opposite = no_index;
-        for (mesh_index k = start[a]; k < start[a + 1]; ++k) along += bucket_end[k] == b;
+        mesh_index against = 0, opposite = no_index;
         for (mesh_index k = start[b]; k < start[b + 1]; ++k)
             if (bucket_end[k] == a) {
                 ++against;
                 opposite = outgoing[k];
             }
-        if (along != 1 || against != 1 || opposite < h)
-            return edge_problem(m, start, outgoing, ends, static_cast<mesh_index>(h));
+        if (against != 1 || m.twin[opposite] != no_index) return first_edge_problem();
         m.twin[h] = opposite;
         m.twin[opposite] = static_cast<mesh_index>(h);
     }
-    m.edge_of.assign(H, no_index);
-    m.edge_count = 0;
-    for (std::size_t h = 0; h < H; ++h) {
-        const mesh_index t = m.twin[h];
-        m.edge_of[h] = t < h ? m.edge_of[t] : m.edge_count++;
-    }
+    number_edges(m);
     // Fans: every used vertex's outgoing half-edges must form one counter-clockwise cycle.
     m.vertex_half_edge.assign(vertex_count, no_index);
     m.valence.assign(vertex_count, 0);
@@ -245,10 +274,11 @@ inline mesh_problem connect_checked(mesh_topology& m, mesh_index vertex_count, c
 
 /// read_faces then connect_checked.
 template <class Faces>
-mesh_problem validate_mesh(const Faces& faces, std::size_t vertex_count, const mesh_limits& limits, mesh_topology& m) {
-    mesh_problem p = read_faces(faces, vertex_count, limits, m);
+mesh_problem validate_mesh(const Faces& faces, std::size_t vertex_count, const mesh_limits& limits, mesh_topology& m,
+                           validation_scratch& scratch) {
+    mesh_problem p = read_faces(faces, vertex_count, limits, m, scratch);
     if (p) return p;
-    return connect_checked(m, static_cast<mesh_index>(vertex_count), limits);
+    return connect_checked(m, static_cast<mesh_index>(vertex_count), limits, scratch);
 }
 
 }  // namespace submoments::detail

@@ -30,20 +30,17 @@ struct patch_chunk {
 };
 
 /// What a chunk adds: the moments, without their 1/(p+1), in the order of solid_moment_index,
-/// and the sum of |x n_x w| over the nodes (the scale of the volume's rounding error).
+/// and the sum of the patches' |volume| (with the x field; the scale of the volume's rounding
+/// error: a patch's quadrature sums a few dozen terms of about its size).
 struct patch_chunk_result {
     double moment[solid_moment_count(2)] = {};
     double magnitude = 0;
 };
 
-/// Adds one node's terms: base = w n_x, and x, y, z there.
+/// Adds one node's terms: a = w x n_x, and x, y, z there.
 template <int D, class V>
-SUBMOMENTS_KERNEL_INLINE void add_node(const V& base, const V& x, const V& y, const V& z,
-                                       V (&sums)[solid_moment_count(2)], V& magnitude) {
-    const V a = base * x;
-    V size;
-    absolute(size, a);
-    magnitude += size;
+SUBMOMENTS_KERNEL_INLINE void add_node(const V& a, const V& x, const V& y, const V& z,
+                                       V (&sums)[solid_moment_count(2)]) {
     sums[0] += a;
     if constexpr (D >= 1) {
         const V ax = a * x;
@@ -93,14 +90,16 @@ SUBMOMENTS_KERNEL_INLINE void tensor_block(const patch_chunk<order * order>& chu
             dz[j] = pz - lz;
         }
         for (int b = 0; b < G; ++b) {
-            V sx = lx + rule.b[b][0] * dx[0], sy = ly + rule.b[b][0] * dy[0], sz = lz + rule.b[b][0] * dz[0];
-            V vy = rule.wdb[b][0] * dy[0], vz = rule.wdb[b][0] * dz[0];
+            const double* bv = rule.b[b];
+            const double* dv = rule.wdb[b];
+            V sx = lx + bv[0] * dx[0], sy = ly + bv[0] * dy[0], sz = lz + bv[0] * dz[0];
+            V vy = dv[0] * dy[0], vz = dv[0] * dz[0];
             for (int j = 1; j < L; ++j) {
-                sx += rule.b[b][j] * dx[j];
-                sy += rule.b[b][j] * dy[j];
-                sz += rule.b[b][j] * dz[j];
-                vy += rule.wdb[b][j] * dy[j];
-                vz += rule.wdb[b][j] * dz[j];
+                sx += bv[j] * dx[j];
+                sy += bv[j] * dy[j];
+                sz += bv[j] * dz[j];
+                vy += dv[j] * dy[j];
+                vz += dv[j] * dz[j];
             }
             tx[i][b] = sx;
             ty[i][b] = sy;
@@ -117,29 +116,46 @@ SUBMOMENTS_KERNEL_INLINE void tensor_block(const patch_chunk<order * order>& chu
             tyv[i][b] -= tyv[L][b];
             tzv[i][b] -= tzv[L][b];
         }
-    // Along u, node by node.
+    // Along u, node by node: first the nodes' x n_x w, x, y, z, then their sums, so that neither
+    // loop needs more registers than AVX2 has (the ten sums and the seven fields together
+    // would spill). Each lane is one patch, so the volume's sum ends as the lanes' patch
+    // volumes, whose magnitudes are the rounding scale.
+    V node_a[G * G], node_x[G * G], node_y[G * G], node_z[G * G];
     for (int a = 0; a < G; ++a) {
+        const double* bu = rule.b[a];
+        const double* du = rule.wdb[a];
         for (int b = 0; b < G; ++b) {
-            V x = tx[L][b] + rule.b[a][0] * tx[0][b];
-            V y = ty[L][b] + rule.b[a][0] * ty[0][b];
-            V z = tz[L][b] + rule.b[a][0] * tz[0][b];
-            V yv = tyv[L][b] + rule.b[a][0] * tyv[0][b];
-            V zv = tzv[L][b] + rule.b[a][0] * tzv[0][b];
-            V yu = rule.wdb[a][0] * ty[0][b];
-            V zu = rule.wdb[a][0] * tz[0][b];
+            V yu = du[0] * ty[0][b];
+            V zv = tzv[L][b] + bu[0] * tzv[0][b];
+            V yv = tyv[L][b] + bu[0] * tyv[0][b];
+            V zu = du[0] * tz[0][b];
+            V x = tx[L][b] + bu[0] * tx[0][b];
             for (int i = 1; i < L; ++i) {
-                x += rule.b[a][i] * tx[i][b];
-                y += rule.b[a][i] * ty[i][b];
-                z += rule.b[a][i] * tz[i][b];
-                yv += rule.b[a][i] * tyv[i][b];
-                zv += rule.b[a][i] * tzv[i][b];
-                yu += rule.wdb[a][i] * ty[i][b];
-                zu += rule.wdb[a][i] * tz[i][b];
+                yu += du[i] * ty[i][b];
+                zv += bu[i] * tzv[i][b];
+                yv += bu[i] * tyv[i][b];
+                zu += du[i] * tz[i][b];
+                x += bu[i] * tx[i][b];
             }
-            const V base = yu * zv - yv * zu;
-            add_node<D>(base, x, y, z, sums, magnitude);
+            node_a[a * G + b] = (yu * zv - yv * zu) * x;
+            node_x[a * G + b] = x;
+            V y = ty[L][b] + bu[0] * ty[0][b];
+            V z = tz[L][b] + bu[0] * tz[0][b];
+            for (int i = 1; i < L; ++i) {
+                y += bu[i] * ty[i][b];
+                z += bu[i] * tz[i][b];
+            }
+            node_y[a * G + b] = y;
+            node_z[a * G + b] = z;
         }
     }
+    V acc[solid_moment_count(2)];
+    for (auto& v : acc) v = V{} + 0.0;
+    for (int k = 0; k < G * G; ++k) add_node<D>(node_a[k], node_x[k], node_y[k], node_z[k], acc);
+    for (int k = 0; k < solid_moment_count(2); ++k) sums[k] += acc[k];
+    V size;
+    absolute(size, acc[0]);
+    magnitude += size;
 }
 
 /// One block of Loop patches.
@@ -149,6 +165,8 @@ SUBMOMENTS_KERNEL_INLINE void triangle_block(const patch_chunk<loop_basis::point
     constexpr int G = triangle_nodes(D);
     constexpr int P = loop_basis::points;
     const auto& rule = triangle_rule<G>::get();
+    V acc[solid_moment_count(2)];
+    for (auto& v : acc) v = V{} + 0.0;
     V px[P], py[P], pz[P];
     for (int k = 0; k < P; ++k) {
         load(px[k], &chunk.data[0][k][first]);
@@ -168,9 +186,13 @@ SUBMOMENTS_KERNEL_INLINE void triangle_block(const patch_chunk<loop_basis::point
             yv += rule.bv[n][k] * py[k];
             zv += rule.bv[n][k] * pz[k];
         }
-        const V base = rule.w[n] * (yu * zv - yv * zu);
-        add_node<D>(base, x, y, z, sums, magnitude);
+        const V a = rule.w[n] * (yu * zv - yv * zu) * x;
+        add_node<D>(a, x, y, z, acc);
     }
+    for (int k = 0; k < solid_moment_count(2); ++k) sums[k] += acc[k];
+    V size;
+    absolute(size, acc[0]);
+    magnitude += size;
 }
 
 /// The patch shapes: which block function a chunk of `points` control points takes.

@@ -148,14 +148,17 @@ void add_regular_pieces(const positioned_mesh<C>& mesh, const std::vector<mesh_i
 /// Moments of degree <= D of the body of `mesh` (connectivity validated, points relative to the
 /// reference point; `scale` bounds their size, for the series' end in double).
 template <class Rules, int D, class C>
-surface_local_moments<C, D> evaluate_surface(positioned_mesh<C> mesh, const C& scale) {
+surface_local_moments<C, D> evaluate_surface(const positioned_mesh<C>& top, const C& scale) {
     surface_local_moments<C, D> result;
     patch_accumulator<Rules::shape, D, C> sum;
     operator_cache<Rules, C> operators;
-    std::vector<mesh_index> targets(Rules::element_count(mesh.topology));
+    const positioned_mesh<C>* current = &top;  // the mesh, then the refined pieces
+    positioned_mesh<C> refined;
+    std::vector<mesh_index> targets(Rules::element_count(top.topology));
     for (std::size_t e = 0; e < targets.size(); ++e) targets[e] = static_cast<mesh_index>(e);
     std::vector<mesh_index> irregular, centers, mapped;
     for (int step = 0;; ++step) {
+        const positioned_mesh<C>& mesh = *current;
         const std::vector<unsigned char> regular = Rules::regular_vertices(mesh.topology);
         add_regular_pieces<Rules>(mesh, targets, regular, sum, irregular);
         if (irregular.empty()) break;
@@ -171,12 +174,11 @@ surface_local_moments<C, D> evaluate_surface(positioned_mesh<C> mesh, const C& s
             result.message = "the irregular parts of the mesh could not be isolated";
             return result;
         }
-        positioned_mesh<C> piece =
-            extract_piece(mesh, irregular, Rules::elements_are_faces, local_rings, mapped);
-        const mesh_topology coarse = piece.topology;
-        mesh = refine_positioned<Rules>(piece);
+        const positioned_mesh<C> piece = extract_piece(mesh, irregular, Rules::elements_are_faces, local_rings, mapped);
+        refined = refine_positioned<Rules>(piece);
+        current = &refined;
         targets.clear();
-        for (mesh_index e : mapped) Rules::children(coarse, e, [&](mesh_index child) { targets.push_back(child); });
+        for (mesh_index e : mapped) Rules::children(piece.topology, e, [&](mesh_index child) { targets.push_back(child); });
     }
     sum.result(result.m, result.magnitude);
     return result;
