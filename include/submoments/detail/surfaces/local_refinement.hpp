@@ -2,8 +2,10 @@
 #pragma once
 // Subdividing where it is needed only: the faces within a few rings of the irregular pieces are
 // copied into a small mesh of their own (with a boundary), which is refined. Points near that
-// boundary come out wrong, but nothing evaluated reaches them: an irregular piece's children
-// need the fine points of its own neighbourhood, two rings, and the rings taken are more.
+// boundary come out wrong, but nothing evaluated reaches them: the children's nets and the
+// centres' configurations use the fine points of the coarse elements that touch an irregular
+// piece's corners, and one ring of faces around the pieces holds all of those (the results are
+// the same to the last bit with one ring and with three); two are taken, for a margin.
 
 #include <array>
 #include <cstddef>
@@ -15,7 +17,7 @@
 namespace submoments::detail {
 
 /// Rings of faces taken around the irregular pieces.
-inline constexpr int local_rings = 3;
+inline constexpr int local_rings = 2;
 
 /// A mesh with its points (of type C, each a std::array<C, 3>).
 template <class C>
