@@ -8,6 +8,7 @@
 
 #include "detail/numeric/moment_values.hpp"
 #include "detail/surfaces/mesh_input.hpp"
+#include "detail/surfaces/surface_workspace.hpp"
 #include "detail/surfaces/polyhedron_moments.hpp"
 #include "detail/surfaces/solid_mass.hpp"
 #include "detail/surfaces/solid_moment_shift.hpp"
@@ -46,12 +47,18 @@ auto polyhedron_moments(const Vertices& vertices, const Faces& faces) {
     using T = detail::vertex_coordinate_t<Vertices>;
     using C = detail::surface_compute_t<T>;
     using R = result<solid_moment_set<T, D>>;
-    auto input = detail::prepare_mesh(vertices, faces, detail::polyhedron_limits());
-    if (input.problem) return R(input.problem.state, input.problem.sentence);
-    C local[detail::solid_moment_count(D)], magnitude;
-    detail::polyhedron_local_moments<D>(input.mesh.topology, input.mesh.points, local, magnitude);
     C raw[detail::solid_moment_count(D)];
-    detail::shift_solid_moments<D>(local, input.reference, raw);
+    const auto problem = detail::with_workspace<C>([&](detail::surface_workspace<C>& work) {
+        auto& input = work.input;
+        detail::prepare_mesh(vertices, faces, detail::polyhedron_limits(), input, work.scratch);
+        if (!input.problem) {
+            C local[detail::solid_moment_count(D)], magnitude;
+            detail::polyhedron_local_moments<D>(input.mesh.topology, input.mesh.points, local, magnitude);
+            detail::shift_solid_moments<D>(local, input.reference, raw);
+        }
+        return input.problem;
+    });
+    if (problem) return R(problem.state, problem.sentence);
     solid_moment_set<T, D> set;
     auto& values = detail::moment_values::of(set);
     for (int mu = 0; mu < detail::solid_moment_count(D); ++mu)
@@ -67,11 +74,14 @@ auto polyhedron_mass_properties(const Vertices& vertices, const Faces& faces,
     using T = detail::vertex_coordinate_t<Vertices>;
     using C = detail::surface_compute_t<T>;
     using R = result<solid_mass_data<T>>;
-    auto input = detail::prepare_mesh(vertices, faces, detail::polyhedron_limits());
-    if (input.problem) return R(input.problem.state, input.problem.sentence);
-    C local[detail::solid_moment_count(2)], magnitude;
-    detail::polyhedron_local_moments<2>(input.mesh.topology, input.mesh.points, local, magnitude);
-    return detail::solid_mass_from<T>(local, input.reference, detail::volume_tolerance(magnitude, 8), C(density));
+    return detail::with_workspace<C>([&](detail::surface_workspace<C>& work) {
+        auto& input = work.input;
+        detail::prepare_mesh(vertices, faces, detail::polyhedron_limits(), input, work.scratch);
+        if (input.problem) return R(input.problem.state, input.problem.sentence);
+        C local[detail::solid_moment_count(2)], magnitude;
+        detail::polyhedron_local_moments<2>(input.mesh.topology, input.mesh.points, local, magnitude);
+        return detail::solid_mass_from<T>(local, input.reference, detail::volume_tolerance(magnitude, 8), C(density));
+    });
 }
 
 }  // namespace submoments

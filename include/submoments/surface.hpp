@@ -37,6 +37,7 @@
 #include "detail/numeric/moment_values.hpp"
 #include "detail/surfaces/exact_weights.hpp"
 #include "detail/surfaces/mesh_input.hpp"
+#include "detail/surfaces/surface_workspace.hpp"
 #include "detail/surfaces/solid_mass.hpp"
 #include "detail/surfaces/solid_moment_shift.hpp"
 #include "detail/surfaces/solid_reason.hpp"
@@ -92,19 +93,6 @@ constexpr void check_surface_call() {
     check_vertex_range<Vertices>();
     check_face_range<Faces>();
     check_surface_coordinate<vertex_coordinate_t<Vertices>>();
-}
-
-/// The workspace of this thread (floating point), or a fresh one (exact types, whose numbers
-/// would otherwise live as long as the thread).
-template <class C, class F>
-auto with_workspace(F&& f) {
-    if constexpr (surface_number<C>::exact) {
-        surface_workspace<C> fresh;
-        return f(fresh);
-    } else {
-        thread_local surface_workspace<C> kept;
-        return f(kept);
-    }
 }
 
 template <class Scheme, int D, class Vertices, class Faces, class C>

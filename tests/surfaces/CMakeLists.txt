@@ -14,7 +14,8 @@ add_executable(submoments_surface_tests
   polyhedron.cpp
   patches.cpp
   moments.cpp
-  mass_properties.cpp)
+  mass_properties.cpp
+  robustness.cpp)
 target_link_libraries(submoments_surface_tests PRIVATE submoments::submoments submoments::rational submoments_test_main)
 target_include_directories(submoments_surface_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(submoments_surface_tests PRIVATE

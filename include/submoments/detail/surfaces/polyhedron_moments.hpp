@@ -25,6 +25,8 @@ void polyhedron_local_moments(const mesh_topology& m, const std::vector<std::arr
     std::array<surface_compensated_sum, solid_moment_count(2)> sum{};
     surface_compensated_sum size;
     C t[solid_moment_count(2)];
+    C face[solid_moment_count(2)] = {};
+    C face_size = 0;
     for (std::size_t f = 0; f < m.face_count(); ++f) {
         const std::array<C, 3>& a = p[m.corner_vertex[m.face_start[f]]];
         for (mesh_index h = m.face_start[f] + 1; h + 1 < m.face_start[f + 1]; ++h) {
@@ -54,9 +56,17 @@ void polyhedron_local_moments(const mesh_topology& m, const std::vector<std::arr
             }
             for (int mu = 0; mu < solid_moment_count(D); ++mu) {
                 if constexpr (exact) exact_sum[static_cast<std::size_t>(mu)] += t[mu];
-                else sum[static_cast<std::size_t>(mu)].add(t[mu]);
+                else face[mu] += t[mu];
             }
-            if constexpr (!exact) size.add(math::fabs(v));
+            if constexpr (!exact) face_size += math::fabs(v);
+        }
+        if constexpr (!exact) {  // the faces' sums with compensation
+            for (int mu = 0; mu < solid_moment_count(D); ++mu) {
+                sum[static_cast<std::size_t>(mu)].add(face[mu]);
+                face[mu] = 0;
+            }
+            size.add(face_size);
+            face_size = 0;
         }
     }
     for (int mu = 0; mu < solid_moment_count(D); ++mu) {
