@@ -58,7 +58,9 @@ std::string usage() {
            option_help("--exact", "rational arithmetic, exact where the scheme's weights are rational (always for "
                                   "Catmull-Clark; valences and face sizes 3, 4, 6 for the others) and every piece of the "
                                   "surface is regular; decimals are read exactly (0.1 is 1/10)") +
-           option_help("--json", "one JSON object instead of a table; with --exact the exact numbers as strings \"p/q\"") +
+           option_help("--json", "one JSON object instead of a table; with --exact every number as a string \"p/q\" (the "
+                                 "principal moments and axes exact when the inertia is diagonal, else the rationals of "
+                                 "their double values)") +
            option_help("--density RHO", "the body's density (default 1): mass and inertia scale with it") +
            option_help("--svg FILE", "also draw the limit surface, its centroid and principal axes into FILE") +
            "  --help\n"
@@ -129,8 +131,8 @@ struct report {
     value density, volume, mass;
     std::array<value, 3> centroid;
     std::array<std::array<value, 3>, 3> inertia;
-    std::array<double, 3> principal_moments{};
-    std::array<std::array<double, 3>, 3> principal_axes{};  // [i][k]: component i of axis k
+    std::array<value, 3> principal_moments{};
+    std::array<std::array<value, 3>, 3> principal_axes{};  // [i][k]: component i of axis k
 };
 
 template <class Scheme, class T>
@@ -148,9 +150,9 @@ bool evaluate(Scheme scheme, const std::vector<std::array<T, 3>>& vertices, cons
         r.centroid[i] = value_of(m->center[i]);
         for (std::size_t j = 0; j < 3; ++j) {
             r.inertia[i][j] = value_of(m->inertia[i][j]);
-            r.principal_axes[i][j] = value_of(m->principal_axes[i][j]).nearest;
+            r.principal_axes[i][j] = value_of(m->principal_axes[i][j]);
         }
-        r.principal_moments[i] = value_of(m->principal_moments[i]).nearest;
+        r.principal_moments[i] = value_of(m->principal_moments[i]);
     }
     return true;
 }
@@ -166,8 +168,7 @@ std::string json_output(const report& r) {
         return s + "]";
     };
     const auto number = [&](const value& v) { return json_number(v, r.exact); };
-    const auto plain = [](double v) { return seventeen_digits(v); };
-    std::array<std::array<double, 3>, 3> axes{};  // the axes one by one
+    std::array<std::array<value, 3>, 3> axes{};  // the axes one by one
     for (std::size_t k = 0; k < 3; ++k)
         for (std::size_t i = 0; i < 3; ++i) axes[k][i] = r.principal_axes[i][k];
     return "{\"scheme\": " + json_string(r.scheme) + ", \"vertices\": " + std::to_string(r.vertices) +
@@ -175,8 +176,8 @@ std::string json_output(const report& r) {
            ", \"density\": " + number(r.density) + ", \"volume\": " + number(r.volume) + ", \"mass\": " + number(r.mass) +
            ", \"centroid\": " + list(r.centroid, number) + ", \"inertia\": " +
            list(r.inertia, [&](const auto& row) { return list(row, number); }) +
-           ", \"principal_moments\": " + list(r.principal_moments, plain) +
-           ", \"principal_axes\": " + list(axes, [&](const auto& a) { return list(a, plain); }) + "}\n";
+           ", \"principal_moments\": " + list(r.principal_moments, number) +
+           ", \"principal_axes\": " + list(axes, [&](const auto& a) { return list(a, number); }) + "}\n";
 }
 
 std::string text_output(const report& r, const std::string& source) {
@@ -192,17 +193,18 @@ std::string text_output(const report& r, const std::string& source) {
         if (r.exact) out += "  " + std::string(19, ' ') + "= " + exacts + '\n';
     };
     line("volume", {&r.volume});
-    if (r.density.nearest != 1 || r.density.exact != "1") line("mass", {&r.mass});
+    if (r.density.nearest != 1) line("mass", {&r.mass});
     line("centroid", {&r.centroid[0], &r.centroid[1], &r.centroid[2]});
     for (std::size_t i = 0; i < 3; ++i)
         line(i == 0 ? "inertia" : "", {&r.inertia[i][0], &r.inertia[i][1], &r.inertia[i][2]});
     std::string moments;
-    for (std::size_t k = 0; k < 3; ++k) moments += (k ? "  " : "") + shortest(r.principal_moments[k]);
+    for (std::size_t k = 0; k < 3; ++k) moments += (k ? "  " : "") + shortest(r.principal_moments[k].nearest);
     out += "  principal moments  " + moments + '\n';
     for (std::size_t k = 0; k < 3; ++k)
-        out += std::string(k == 0 ? "  principal axes     " : "                     ") + shortest(r.principal_axes[0][k]) +
-               "  " + shortest(r.principal_axes[1][k]) + "  " + shortest(r.principal_axes[2][k]) + '\n';
-    if (r.exact) out += "  (principal moments and axes need square roots: in double)\n";
+        out += std::string(k == 0 ? "  principal axes     " : "                     ") +
+               shortest(r.principal_axes[0][k].nearest) + "  " + shortest(r.principal_axes[1][k].nearest) + "  " +
+               shortest(r.principal_axes[2][k].nearest) + '\n';
+    if (r.exact) out += "  (principal moments and axes: exact when the inertia is diagonal, else computed in double)\n";
     return out;
 }
 
@@ -255,8 +257,8 @@ int run(const surface_options& o, const obj_mesh& mesh, const std::vector<std::a
         else fill(submoments::subdivide_surface(submoments::doo_sabin, points, mesh.faces, steps));
         for (std::size_t i = 0; i < 3; ++i) {
             picture.centroid[i] = r.centroid[i].nearest;
-            picture.principal_moments[i] = r.principal_moments[i];
-            for (std::size_t k = 0; k < 3; ++k) picture.principal_axes[i][k] = r.principal_axes[i][k];
+            picture.principal_moments[i] = r.principal_moments[i].nearest;
+            for (std::size_t k = 0; k < 3; ++k) picture.principal_axes[i][k] = r.principal_axes[i][k].nearest;
         }
         picture.mass = r.mass.nearest;
         picture.title = (o.file == "-" ? std::string("standard input") : base_name(o.file)) + ": " + o.scheme + ", volume " +
