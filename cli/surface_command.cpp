@@ -128,6 +128,9 @@ struct report {
     std::string scheme;
     std::size_t vertices = 0, faces = 0;
     bool exact = false;
+    /// What an exact evaluation has: 2 everything, 1 the volume and the centroid, 0 the volume.
+    int degree = 2;
+    std::string missing;  // why not more, when degree < 2
     value density, volume, mass;
     std::array<value, 3> centroid;
     std::array<std::array<value, 3>, 3> inertia;
@@ -139,6 +142,29 @@ template <class Scheme, class T>
 bool evaluate(Scheme scheme, const std::vector<std::array<T, 3>>& vertices, const std::vector<std::vector<int>>& faces,
               const T& density, report& r, submoments::solid_mass_data<T>& mass, std::string& error) {
     const auto m = submoments::surface_mass_properties(scheme, vertices, faces, density);
+    if (!m && r.exact && m.status() == submoments::status::unsupported_mesh) {
+        // Around extraordinary vertices the exact tables may hold the volume and the first
+        // moments only: those, and why not the rest.
+        r.missing = std::string(m.message());
+        const auto first = submoments::surface_moments<1>(scheme, vertices, faces);
+        const auto volume = submoments::surface_moments<0>(scheme, vertices, faces);
+        if (!volume) {
+            error = std::string(volume.message());
+            return false;
+        }
+        const T v = (*volume)(0, 0, 0);
+        r.volume = value_of(v);
+        r.mass = value_of(T(density * v));
+        r.degree = 0;
+        if (first && v != 0) {
+            r.degree = 1;
+            r.centroid = {value_of(T((*first)(1, 0, 0) / v)), value_of(T((*first)(0, 1, 0) / v)),
+                          value_of(T((*first)(0, 0, 1) / v))};
+        } else if (!first) {
+            r.missing = std::string(first.message());
+        }
+        return true;
+    }
     if (!m) {
         error = std::string(m.message());
         return false;
@@ -171,13 +197,15 @@ std::string json_output(const report& r) {
     std::array<std::array<value, 3>, 3> axes{};  // the axes one by one
     for (std::size_t k = 0; k < 3; ++k)
         for (std::size_t i = 0; i < 3; ++i) axes[k][i] = r.principal_axes[i][k];
+    const bool centroid = r.degree >= 1, inertia = r.degree >= 2;
     return "{\"scheme\": " + json_string(r.scheme) + ", \"vertices\": " + std::to_string(r.vertices) +
            ", \"faces\": " + std::to_string(r.faces) + ", \"exact\": " + (r.exact ? "true" : "false") +
            ", \"density\": " + number(r.density) + ", \"volume\": " + number(r.volume) + ", \"mass\": " + number(r.mass) +
-           ", \"centroid\": " + list(r.centroid, number) + ", \"inertia\": " +
-           list(r.inertia, [&](const auto& row) { return list(row, number); }) +
-           ", \"principal_moments\": " + list(r.principal_moments, number) +
-           ", \"principal_axes\": " + list(axes, [&](const auto& a) { return list(a, number); }) + "}\n";
+           ", \"centroid\": " + (centroid ? list(r.centroid, number) : "null") + ", \"inertia\": " +
+           (inertia ? list(r.inertia, [&](const auto& row) { return list(row, number); }) : "null") +
+           ", \"principal_moments\": " + (inertia ? list(r.principal_moments, number) : "null") +
+           ", \"principal_axes\": " + (inertia ? list(axes, [&](const auto& a) { return list(a, number); }) : "null") +
+           (inertia ? "" : ", \"not_exact\": " + json_string(r.missing)) + "}\n";
 }
 
 std::string text_output(const report& r, const std::string& source) {
@@ -194,6 +222,11 @@ std::string text_output(const report& r, const std::string& source) {
     };
     line("volume", {&r.volume});
     if (r.density.nearest != 1) line("mass", {&r.mass});
+    if (r.degree < 2) {
+        if (r.degree == 1) line("centroid", {&r.centroid[0], &r.centroid[1], &r.centroid[2]});
+        out += "  (no exact " + std::string(r.degree == 1 ? "inertia" : "centroid nor inertia") + ": " + r.missing + ")\n";
+        return out;
+    }
     line("centroid", {&r.centroid[0], &r.centroid[1], &r.centroid[2]});
     for (std::size_t i = 0; i < 3; ++i)
         line(i == 0 ? "inertia" : "", {&r.inertia[i][0], &r.inertia[i][1], &r.inertia[i][2]});
@@ -234,6 +267,11 @@ int run(const surface_options& o, const obj_mesh& mesh, const std::vector<std::a
     }
     if (!std::isfinite(r.volume.nearest)) {
         complain(source + ": the moments overflow double precision; try --exact");
+        return exit_bad_input;
+    }
+    if (!o.svg.empty() && r.degree < 2) {
+        complain(source + ": --svg draws the principal axes, which --exact does not have here (" + r.missing +
+                 "); draw it without --exact");
         return exit_bad_input;
     }
     if (!o.svg.empty()) {

@@ -1,7 +1,7 @@
 # The table generator: a thin front end over the library's exact solver (solver/*.hpp), on GMP.
 # Installed with the package as its component "generator" (the imported target
 # submoments::generate), for submoments_add_scheme.
-add_executable(submoments-generate main.cpp schemes.cpp emit.cpp surfaces.cpp surface_forms.cpp)
+add_executable(submoments-generate main.cpp schemes.cpp emit.cpp surfaces.cpp surface_forms.cpp surface_moment_forms.cpp)
 add_executable(submoments::generate ALIAS submoments-generate)
 set_target_properties(submoments-generate PROPERTIES EXPORT_NAME generate)
 target_compile_features(submoments-generate PRIVATE cxx_std_17)

@@ -12,4 +12,7 @@ namespace generator {
 /// given valences; throws std::runtime_error when an exact check fails.
 std::string volume_forms_header(const std::string& scheme, const std::vector<int>& valences);
 
+/// The header of the first-moment forms (generator/surface_moment_forms.cpp), likewise.
+std::string moment_forms_header(const std::string& scheme, const std::vector<int>& valences);
+
 }  // namespace generator

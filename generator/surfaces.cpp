@@ -230,6 +230,8 @@ std::vector<surface_table> surface_tables() {
     tables.push_back({"catmull_clark_volume_forms.hpp", volume_forms_header("catmull-clark", {3, 5, 6})});
     tables.push_back({"loop_volume_forms.hpp", volume_forms_header("loop", {3, 4})});
     tables.push_back({"doo_sabin_volume_forms.hpp", volume_forms_header("doo-sabin", {3, 6})});
+    tables.push_back({"loop_moment_forms.hpp", moment_forms_header("loop", {3, 4})});
+    tables.push_back({"doo_sabin_moment_forms.hpp", moment_forms_header("doo-sabin", {3})});
     return tables;
 }
 

@@ -22,9 +22,12 @@
 /// - around extraordinary vertices (Doo-Sabin: faces that are not quads) the volume,
 ///   surface_moments<0>, from generated forms (tables/surfaces/*_volume_forms.hpp) for
 ///   Catmull-Clark valences 3, 5 and 6 (4 is regular), Loop valences 3 and 4, Doo-Sabin faces of
-///   3 and 6 corners (all of Loop's and Doo-Sabin's rational ones);
-/// - otherwise (a valence beyond those tables, or the moments of degree 1 and 2 around an
-///   extraordinary piece) status::unsupported_mesh, with a sentence that names the valence.
+///   3 and 6 corners (all of Loop's and Doo-Sabin's rational ones); and the first moments,
+///   surface_moments<1> (hence the centroid), for Loop valences 3 and 4 and Doo-Sabin faces of 3
+///   corners (tables/surfaces/*_moment_forms.hpp);
+/// - otherwise (a valence beyond those tables, or the second moments around an extraordinary
+///   piece, so surface_mass_properties there) status::unsupported_mesh, with a sentence that
+///   names the valence.
 /// Loop's and Doo-Sabin's weights are rational only for valences and face sizes 3, 4 and 6:
 /// elsewhere an exact call returns status::irrational_weights, naming the vertex or face.
 ///

@@ -67,8 +67,10 @@ def main():
         check(r["centroid"] == ["0", "0", "0"], "the exact centroid: " + str(r["centroid"]))
         code, out, err = run(program, "--scheme", "loop", "--exact", "-",
                              stdin="v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n")
-        check(code == 2 and "exact first and second moments around an extraordinary vertex of valence 3" in err
-              and err.count("\n") == 1, "a tetrahedron (valence 3, rational) under Loop exactly: one line: " + err)
+        r = json.loads(subprocess.run([program, "surface", "--scheme", "loop", "--exact", "--json", "-"], capture_output=True,
+                                      text=True, input="v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n").stdout)
+        check(code == 0 and r["centroid"] == ["1/4", "1/4", "1/4"] and r["inertia"] is None and "second moments" in r["not_exact"],
+              "a tetrahedron under Loop exactly: the volume and the centroid, no inertia: " + str(r))
         code, out, err = run(program, "--scheme", "loop", "--exact", "-",
                              stdin="v 0 0 1\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nv 1 1 -1\nv -1 1 -1\nv -1 -1 -1\n"
                                    "v 1 -1 -1\nv 0 0 -2\n" + "".join(

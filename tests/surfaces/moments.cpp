@@ -494,6 +494,64 @@ TEST_CASE("surface: exact volumes around extraordinary vertices, invariant under
     const auto first = submoments::surface_moments<1>(submoments::catmull_clark, brick.vertices, brick.faces);
     CHECK(first.status() == submoments::status::unsupported_mesh);
     CHECK(std::string(first.message()) ==
-          "exact first and second moments around an extraordinary vertex of valence 3 are not available (the exact "
-          "volume is: surface_moments<0>); use double");
+          "exact first moments around an extraordinary vertex of valence 3 are not in the tables (Catmull-Clark has "
+          "none; the volume is); use double");
+    const auto second = submoments::surface_moments<2>(submoments::loop, tetrahedron.vertices, tetrahedron.faces);
+    CHECK(second.status() == submoments::status::unsupported_mesh);
+    CHECK(std::string(second.message()) ==
+          "exact second moments around an extraordinary vertex of valence 3 are not available (the volume is, and the "
+          "first moments for Loop's valences 3 and 4 and Doo-Sabin's triangles); use double");
+}
+
+TEST_CASE("surface: exact first moments around Loop's valences 3 and 4 and Doo-Sabin's triangles") {
+    const auto check = [](auto scheme, const test_mesh<mpq_class>& m, const std::array<mpq_class, 3>& centroid) {
+        const auto exact = submoments::surface_moments<1>(scheme, m.vertices, m.faces);
+        INFO(exact.message());
+        REQUIRE(exact);
+        const mpq_class v = (*exact)(0, 0, 0);
+        CHECK(mpq_class((*exact)(1, 0, 0) / v) == centroid[0]);  // the symmetry centre, exactly
+        CHECK(mpq_class((*exact)(0, 1, 0) / v) == centroid[1]);
+        CHECK(mpq_class((*exact)(0, 0, 1) / v) == centroid[2]);
+        const auto d = surface_test::converted<double>(m);
+        const auto approx = submoments::surface_moments<1>(scheme, d.vertices, d.faces);
+        REQUIRE(approx);
+        for (int i = 0; i < 3; ++i) {
+            int e[3] = {0, 0, 0};
+            ++e[i];
+            CHECK((*exact)(e[0], e[1], e[2]).get_d() == Approx((*approx)(e[0], e[1], e[2])).epsilon(1e-14).margin(1e-15));
+        }
+        const auto once = submoments::subdivide_surface(scheme, m.vertices, m.faces);
+        const auto after = submoments::surface_moments<1>(scheme, once->vertices, once->faces());
+        REQUIRE(after);
+        for (int i = 0; i < 3; ++i) {
+            int e[3] = {0, 0, 0};
+            ++e[i];
+            CHECK((*after)(e[0], e[1], e[2]) == (*exact)(e[0], e[1], e[2]));  // invariant under a step, exactly
+        }
+        // a rigid motion: x -> R x + b maps the first moments to R M + b V, exactly
+        const std::array<std::array<mpq_class, 3>, 3> r = {
+            {{mpq_class(3, 5), mpq_class(-4, 5), 0}, {mpq_class(4, 5), mpq_class(3, 5), 0}, {0, 0, 1}}};
+        const std::array<mpq_class, 3> b = {mpq_class(1, 3), 2, mpq_class(-5, 7)};
+        const auto moved_mesh = surface_test::mapped(m, r, b);
+        const auto image = submoments::surface_moments<1>(scheme, moved_mesh.vertices, moved_mesh.faces);
+        REQUIRE(image);
+        const mpq_class first[3] = {(*exact)(1, 0, 0), (*exact)(0, 1, 0), (*exact)(0, 0, 1)};
+        for (int i = 0; i < 3; ++i) {
+            int e[3] = {0, 0, 0};
+            ++e[i];
+            CHECK((*image)(e[0], e[1], e[2]) == r[i][0] * first[0] + r[i][1] * first[1] + r[i][2] * first[2] + b[i] * v);
+        }
+    };
+    test_mesh<mpq_class> tetrahedron;
+    tetrahedron.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tetrahedron.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    const mpq_class q(1, 4);
+    check(submoments::loop, tetrahedron, {q, q, q});
+    check(submoments::doo_sabin, tetrahedron, {q, q, q});
+    check(submoments::loop,
+          surface_test::mapped(surface_test::octahedron<mpq_class>(), {{{1, 0, 0}, {0, 2, 0}, {0, 0, mpq_class(1, 2)}}},
+                               {mpq_class(1, 3), 0, 1}),
+          {mpq_class(1, 3), 0, 1});
+    check(submoments::doo_sabin, surface_test::box<mpq_class>(1, mpq_class(3, 2), mpq_class(3, 4)),
+          {mpq_class(1, 2), mpq_class(3, 4), mpq_class(3, 8)});
 }

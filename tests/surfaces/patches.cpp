@@ -73,9 +73,10 @@ void compare_quadrature_with_exact() {
         mpq_class e[10], unused;
         fast.result(m, magnitude);
         exact.result(e, unused);
-        // the volume's field differs (x n_x in double, the cone field exactly): per patch only the
-        // others compare; closed surfaces compare the volumes (moments.cpp)
-        for (int mu = 1; mu < 10; ++mu) {
+        // the fields of the volume and the first moments differ (the x field in double, the cone
+        // fields exactly): per patch only the second moments compare; closed surfaces compare all
+        // (moments.cpp)
+        for (int mu = 4; mu < 10; ++mu) {
             INFO("moment " << mu);
             CHECK(m[mu] == Approx(11 * e[mu].get_d()).epsilon(1e-13).margin(1e-12 * magnitude));
         }
@@ -84,7 +85,7 @@ void compare_quadrature_with_exact() {
 
 }  // namespace
 
-TEST_CASE("surface: quadrature equals exact integration, patch by patch (degrees 1 and 2)") {
+TEST_CASE("surface: quadrature equals exact integration, patch by patch (the second moments)") {
     compare_quadrature_with_exact<patch_shape::bicubic>();
     compare_quadrature_with_exact<patch_shape::biquadratic>();
     compare_quadrature_with_exact<patch_shape::loop_triangle>();

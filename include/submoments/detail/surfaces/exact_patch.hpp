@@ -148,10 +148,11 @@ bivariate<T> loop_coordinate(const Net& net, int axis) {
 }
 
 /// Adds the patch's M_{p,q,r}, p + q + r <= D, in the order of solid_moment_index, to `sums`,
-/// from its coordinates as polynomials. The volume with the cone field X / 3, whose flux
-/// (1/3) det(X, X_u, X_v) the forms of exact_volume_forms.hpp also use, so that the pieces
-/// around extraordinary vertices add to the regular ones; the other moments with the field
-/// (x^{p+1} y^q z^r / (p + 1), 0, 0) (only meshes without such pieces have them exactly).
+/// from its coordinates as polynomials. The volume and the first moments with the cone fields
+/// X / 3 and x_i X / 4, whose fluxes (1/3) det(X, X_u, X_v) and (x_i / 4) det(X, X_u, X_v) the
+/// forms of exact_volume_forms.hpp also use, so that the pieces around extraordinary vertices
+/// add to the regular ones; the second moments with the field (x^{p+1} y^q z^r / (p + 1), 0, 0)
+/// (only meshes without such pieces have them exactly).
 template <int D, class T>
 void add_exact_patch(const bivariate<T>& x, const bivariate<T>& y, const bivariate<T>& z, bool triangle,
                      T (&sums)[solid_moment_count(2)]) {
@@ -166,11 +167,12 @@ void add_exact_patch(const bivariate<T>& x, const bivariate<T>& y, const bivaria
     bivariate<T> one(0, 0);
     one.at(0, 0) = 1;
     const bivariate<T> cone = sum(sum(g, product(y, normal_y)), product(z, normal_z));  // det(X, X_u, X_v)
-    sums[0] += pairing<T>(cone, 0, 0, triangle)(one) / T(3);
-    if constexpr (D >= 1) {
-        sums[1] += with_g(x) / T(2);
-        sums[2] += with_g(y);
-        sums[3] += with_g(z);
+    const pairing<T> with_cone(cone, x.du, x.dv, triangle);
+    sums[0] += with_cone(one) / T(3);
+    if constexpr (D >= 1) {  // the cone field x_i X / 4, as the first-moment forms
+        sums[1] += with_cone(x) / T(4);
+        sums[2] += with_cone(y) / T(4);
+        sums[3] += with_cone(z) / T(4);
         if constexpr (D >= 2) {
             sums[4] += with_g(product(x, x)) / T(3);
             sums[5] += with_g(product(x, y)) / T(2);

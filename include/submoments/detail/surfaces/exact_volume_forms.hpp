@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The exact volume of the irregular piece around an extraordinary vertex or face, from the
-// generated forms (tables/surfaces/*_volume_forms.hpp, generator/surface_forms.cpp):
-//   V(P) = sum over i < j < l of A_ijl det(P_i, P_j, P_l)
-// over the piece's configuration P, with the cone field X / 3 that exact_patch.hpp integrates
-// over the regular patches too. The tables hold one triple per orbit of the configuration's
-// rotation; the other triples follow from the operator's rotation. For exact types only.
+// The exact volume and first moments of the irregular piece around an extraordinary vertex or
+// face, from the generated forms (tables/surfaces/*_volume_forms.hpp, generator/surface_forms.cpp;
+// *_moment_forms.hpp, generator/surface_moment_forms.cpp):
+//   V(P) = sum over i < j < l of A_ijl det(P_i, P_j, P_l),
+//   M(P) = sum of B_{l;abc} P_l det(P_a, P_b, P_c),
+// over the piece's configuration P, with the cone fields X / 3 and x_i X / 4 that exact_patch.hpp
+// integrates over the regular patches too. The volume tables hold one triple per orbit of the
+// configuration's rotation; the other triples follow from the operator's rotation. For exact
+// types only.
 
 #include <algorithm>
 #include <array>
@@ -15,7 +18,9 @@
 #include <vector>
 
 #include "../../tables/surfaces/catmull_clark_volume_forms.hpp"
+#include "../../tables/surfaces/doo_sabin_moment_forms.hpp"
 #include "../../tables/surfaces/doo_sabin_volume_forms.hpp"
+#include "../../tables/surfaces/loop_moment_forms.hpp"
 #include "../../tables/surfaces/loop_volume_forms.hpp"
 #include "scheme_rules.hpp"
 
@@ -42,6 +47,82 @@ template <>
 struct volume_form_table<doo_sabin_rules> {
     using type = tables::surfaces::doo_sabin_volume_forms;
 };
+
+template <class Rules>
+struct moment_form_table {
+    struct none {
+        struct entry {
+            int valence;
+            int config_size;
+            const char* forms;
+        };
+        static constexpr entry valences[] = {{0, 0, ""}};
+    };
+    using type = none;
+};
+template <>
+struct moment_form_table<loop_rules> {
+    using type = tables::surfaces::loop_moment_forms;
+};
+template <>
+struct moment_form_table<doo_sabin_rules> {
+    using type = tables::surfaces::doo_sabin_moment_forms;
+};
+
+/// Whether the tables hold the first-moment form of valence (or face size) n.
+template <class Rules>
+bool has_moment_form(int n) {
+    for (const auto& e : moment_form_table<Rules>::type::valences)
+        if (e.valence == n && n > 0) return true;
+    return false;
+}
+
+/// One term of a first-moment form: B_{l;abc}.
+template <class C>
+struct moment_term {
+    mesh_index l, a, b, c;
+    C value;
+};
+
+/// The terms of the first-moment form of valence n; empty when the table has none.
+template <class Rules, class C>
+std::vector<moment_term<C>> moment_form_terms(int n) {
+    std::vector<moment_term<C>> terms;
+    for (const auto& e : moment_form_table<Rules>::type::valences) {
+        if (e.valence != n) continue;
+        const char* p = e.forms;
+        while (*p) {
+            while (*p == ' ') ++p;
+            if (!*p) break;
+            mesh_index idx[4] = {0, 0, 0, 0};
+            for (int k = 0; k < 4; ++k) {
+                while (*p >= '0' && *p <= '9') idx[k] = idx[k] * 10 + static_cast<mesh_index>(*p++ - '0');
+                ++p;  // ',' or '='
+            }
+            const char* end = std::strchr(p, ' ');
+            const std::string number = end ? std::string(p, end) : std::string(p);
+            p = end ? end : p + number.size();
+            terms.push_back({idx[0], idx[1], idx[2], idx[3], C(number)});
+        }
+    }
+    return terms;
+}
+
+/// M(P) for the configuration's points.
+template <class C>
+std::array<C, 3> form_first_moments(const std::vector<moment_term<C>>& terms, const std::vector<std::array<C, 3>>& p) {
+    std::array<C, 3> sum{C(0), C(0), C(0)};
+    for (const auto& t : terms) {
+        const auto& a = p[t.a];
+        const auto& b = p[t.b];
+        const auto& c = p[t.c];
+        const C det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                      a[2] * (b[0] * c[1] - b[1] * c[0]);
+        const C w = t.value * det;
+        for (std::size_t i = 0; i < 3; ++i) sum[i] += w * p[t.l][i];
+    }
+    return sum;
+}
 
 /// Whether the tables hold the volume form of valence (or face size) n.
 template <class Rules>

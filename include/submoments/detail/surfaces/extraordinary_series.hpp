@@ -52,9 +52,17 @@ bool add_extraordinary_pieces(const positioned_mesh<C>& mesh, const std::vector<
         for (mesh_index start : centers) {
             const int n = static_cast<int>(face_center ? m.face_size(m.face_of[start]) : m.valence[m.origin(start)]);
             const std::string where = std::string(what) + of + std::to_string(n) + (face_center ? " corners" : "");
-            if (D > 0) {
-                message = "exact first and second moments around an extraordinary " + where +
-                          " are not available (the exact volume is: surface_moments<0>); use double";
+            if (D > 1) {
+                message = "exact second moments around an extraordinary " + where +
+                          " are not available (the volume is, and the first moments for Loop's valences 3 and 4 and "
+                          "Doo-Sabin's triangles); use double";
+                return false;
+            }
+            if (D == 1 && !has_moment_form<Rules>(n)) {
+                message = "exact first moments around an extraordinary " + where + " are not in the tables (" +
+                          (std::string(Rules::name) == "Catmull-Clark" ? std::string("Catmull-Clark has none")
+                                                                        : std::string("Loop: valences 3 and 4, Doo-Sabin: faces of 3")) +
+                          "; the volume is); use double";
                 return false;
             }
             if (!has_volume_form<Rules>(n)) {
@@ -67,6 +75,7 @@ bool add_extraordinary_pieces(const positioned_mesh<C>& mesh, const std::vector<
             p.resize(c.vertices.size());
             for (std::size_t k = 0; k < p.size(); ++k) p[k] = mesh.points[c.vertices[k]];
             sum.add_volume(form_volume(terms, p));
+            if constexpr (D == 1) sum.add_first_moments(form_first_moments(moment_form_terms<Rules, C>(n), p));
         }
         return true;
     } else {

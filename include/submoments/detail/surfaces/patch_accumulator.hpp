@@ -108,6 +108,10 @@ public:
 
     /// Adds the volume of a piece that is not a patch (exact_volume_forms.hpp).
     void add_volume(const C& v) { sums_[0] += v; }
+    /// Adds the first moments of such a piece.
+    void add_first_moments(const std::array<C, 3>& m) {
+        for (std::size_t i = 0; i < 3; ++i) sums_[1 + i] += m[i];
+    }
 
     void result(C (&m)[solid_moment_count(D)], C& magnitude) {
         for (int mu = 0; mu < solid_moment_count(D); ++mu) m[mu] = sums_[mu];
