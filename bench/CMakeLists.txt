@@ -15,7 +15,8 @@ add_executable(submoments-bench
   submoments_gradient.cpp
   small_curves.cpp
   exact.cpp
-  solver.cpp)
+  solver.cpp
+  surface_mass.cpp)
 target_link_libraries(submoments-bench PRIVATE submoments::rational submoments::compiled benchmark::benchmark_main)
 target_compile_features(submoments-bench PRIVATE cxx_std_17)
 
