@@ -45,7 +45,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
+
+#include "detail/reason.hpp"
+#include "status.hpp"
 
 namespace submoments {
 
@@ -99,5 +103,11 @@ struct polygon_mesh {
     /// The faces as a view, for the functions that take faces.
     face_list<std::uint32_t> faces() const { return {indices.data(), sizes.data(), sizes.size()}; }
 };
+
+namespace detail {
+/// A subdivided mesh's result says what was wrong with the input in a sentence.
+template <class T>
+struct carries_reason<polygon_mesh<T>> : std::true_type {};
+}  // namespace detail
 
 }  // namespace submoments

@@ -12,31 +12,10 @@
 #include "detail/surfaces/polyhedron_moments.hpp"
 #include "detail/surfaces/solid_mass.hpp"
 #include "detail/surfaces/solid_moment_shift.hpp"
-#include "detail/surfaces/solid_reason.hpp"
 #include "mesh.hpp"
 #include "solid.hpp"
 
 namespace submoments {
-
-namespace detail {
-
-inline mesh_limits polyhedron_limits() {
-    mesh_limits l;
-    l.scheme_name = "a polyhedron";
-    l.max_face_size = 1 << 30;
-    l.min_valence = 0;
-    l.max_valence = 1 << 30;
-    return l;
-}
-
-template <class Vertices, class Faces>
-constexpr void check_polyhedron_call() {
-    check_vertex_range<Vertices>();
-    check_face_range<Faces>();
-    check_surface_coordinate<vertex_coordinate_t<Vertices>>();
-}
-
-}  // namespace detail
 
 /// The raw moments M_{p,q,r}, p + q + r <= D <= 2, of the polyhedron about the origin, signed
 /// as surface_moments. Status: the mesh's (mesh.hpp), non_finite_input when a moment overflows.

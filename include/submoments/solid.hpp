@@ -6,8 +6,11 @@
 
 #include <array>
 #include <cassert>
+#include <type_traits>
 
 #include "detail/numeric/moment_index.hpp"
+#include "detail/reason.hpp"
+#include "status.hpp"
 
 namespace submoments {
 
@@ -50,5 +53,14 @@ struct solid_mass_data {
     /// inertia = principal_axes * diag(principal_moments) * principal_axesᵀ.
     std::array<std::array<T, 3>, 3> principal_axes{};
 };
+
+namespace detail {
+/// A body's results carry a sentence besides their status: the surfaces' first offending face,
+/// edge or vertex of a bad mesh (here, with the types, so that every unit sees one layout).
+template <class T, int D>
+struct carries_reason<solid_moment_set<T, D>> : std::true_type {};
+template <class T>
+struct carries_reason<solid_mass_data<T>> : std::true_type {};
+}  // namespace detail
 
 }  // namespace submoments

@@ -38,13 +38,9 @@
 #include <type_traits>
 
 #include "detail/numeric/moment_values.hpp"
-#include "detail/surfaces/exact_weights.hpp"
-#include "detail/surfaces/mesh_input.hpp"
-#include "detail/surfaces/surface_workspace.hpp"
 #include "detail/surfaces/solid_mass.hpp"
 #include "detail/surfaces/solid_moment_shift.hpp"
-#include "detail/surfaces/solid_reason.hpp"
-#include "detail/surfaces/surface_evaluation.hpp"
+#include "detail/surfaces/surface_call.hpp"
 #include "mesh.hpp"
 #include "solid.hpp"
 #include "status.hpp"
@@ -75,59 +71,6 @@ inline constexpr catmull_clark_scheme catmull_clark{};
 inline constexpr loop_scheme loop{};
 inline constexpr doo_sabin_scheme doo_sabin{};
 
-namespace detail {
-
-template <class S>
-inline constexpr bool is_surface_scheme = std::is_same_v<S, catmull_clark_scheme> ||
-                                          std::is_same_v<S, loop_scheme> || std::is_same_v<S, doo_sabin_scheme>;
-
-template <class Scheme>
-mesh_limits limits_of() {
-    mesh_limits l;
-    l.scheme_name = Scheme::rules::name;
-    l.triangles_only = std::is_same_v<Scheme, loop_scheme>;
-    return l;
-}
-
-template <class Scheme, class Vertices, class Faces>
-constexpr void check_surface_call() {
-    static_assert(is_surface_scheme<Scheme>,
-                  "submoments: the scheme is submoments::catmull_clark, submoments::loop or submoments::doo_sabin");
-    check_vertex_range<Vertices>();
-    check_face_range<Faces>();
-    check_surface_coordinate<vertex_coordinate_t<Vertices>>();
-}
-
-template <class Scheme, int D, class Vertices, class Faces, class C>
-surface_local_moments<C, D> surface_local_in(const Vertices& vertices, const Faces& faces, surface_workspace<C>& work) {
-    using T = vertex_coordinate_t<Vertices>;
-    prepared_mesh<C>& input = work.input;
-    prepare_mesh(vertices, faces, limits_of<Scheme>(), input, work.scratch);
-    surface_local_moments<C, D> r;
-    if (!input.problem && surface_number<T>::exact) {
-        if constexpr (std::is_same_v<Scheme, loop_scheme>) input.problem = loop_weights_rational(input.mesh.topology);
-        if constexpr (std::is_same_v<Scheme, doo_sabin_scheme>)
-            input.problem = doo_sabin_weights_rational(input.mesh.topology);
-    }
-    if (input.problem) {
-        r.state = input.problem.state;
-        r.message = std::move(input.problem.sentence);
-        return r;
-    }
-    r = evaluate_surface<typename Scheme::rules, D, C>(input.mesh, input.scale);
-    r.reference = input.reference;
-    return r;
-}
-
-/// The moments about the reference point, or the problem.
-template <class Scheme, int D, class Vertices, class Faces>
-auto surface_local(const Vertices& vertices, const Faces& faces) {
-    using T = vertex_coordinate_t<Vertices>;
-    using C = surface_compute_t<T>;
-    return with_workspace<C>([&](surface_workspace<C>& work) { return surface_local_in<Scheme, D>(vertices, faces, work); });
-}
-
-}  // namespace detail
 
 /// The raw moments M_{p,q,r} = ∫ x^p y^q z^r dV, p + q + r <= D <= 2, of the body enclosed by
 /// the limit surface of `scheme` on the mesh (vertices, faces), about the origin, read as
@@ -138,7 +81,7 @@ auto surface_local(const Vertices& vertices, const Faces& faces) {
 /// each with message()); irrational_weights and unsupported_mesh for exact arithmetic as the
 /// file comment says; non_finite_input when a moment overflows T.
 template <int D, class Scheme, class Vertices, class Faces>
-auto surface_moments(Scheme, const Vertices& vertices, const Faces& faces) {
+auto surface_moments(const Scheme&, const Vertices& vertices, const Faces& faces) {
     static_assert(D >= 0 && D <= 2, "submoments: surface_moments has the moments of degree 0 to 2");
     detail::check_surface_call<Scheme, Vertices, Faces>();
     using T = detail::vertex_coordinate_t<Vertices>;
@@ -168,7 +111,7 @@ auto surface_moments(Scheme, const Vertices& vertices, const Faces& faces) {
 /// double). mpq_class: exact but for the principal moments and axes of a tensor that is not
 /// diagonal (a square root and an eigenvector), computed in double from the exact tensor.
 template <class Scheme, class Vertices, class Faces>
-auto surface_mass_properties(Scheme, const Vertices& vertices, const Faces& faces,
+auto surface_mass_properties(const Scheme&, const Vertices& vertices, const Faces& faces,
                              const detail::vertex_coordinate_t<Vertices>& density = 1) {
     detail::check_surface_call<Scheme, Vertices, Faces>();
     using T = detail::vertex_coordinate_t<Vertices>;

@@ -15,7 +15,6 @@
 #include "detail/surfaces/exact_weights.hpp"
 #include "detail/surfaces/local_refinement.hpp"
 #include "detail/surfaces/mesh_validation.hpp"
-#include "detail/surfaces/solid_reason.hpp"
 #include "mesh.hpp"
 #include "status.hpp"
 #include "surface.hpp"
@@ -24,7 +23,7 @@ namespace submoments {
 
 /// The mesh after `steps` >= 0 subdivision steps of `scheme`.
 template <class Scheme, class Vertices, class Faces>
-auto subdivide_surface(Scheme, const Vertices& vertices, const Faces& faces, int steps = 1) {
+auto subdivide_surface(const Scheme&, const Vertices& vertices, const Faces& faces, int steps = 1) {
     detail::check_surface_call<Scheme, Vertices, Faces>();
     using T = detail::vertex_coordinate_t<Vertices>;
     using number = detail::surface_number<T>;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../numeric/moment_index.hpp"
+#include "mesh_input.hpp"
 #include "mesh_topology.hpp"
 #include "patch_accumulator.hpp"
 #include "surface_number.hpp"
@@ -75,6 +76,22 @@ void polyhedron_local_moments(const mesh_topology& m, const std::vector<std::arr
     }
     if constexpr (exact) magnitude = 0;
     else magnitude = size.value();
+}
+
+inline mesh_limits polyhedron_limits() {
+    mesh_limits l;
+    l.scheme_name = "a polyhedron";
+    l.max_face_size = 1 << 30;
+    l.min_valence = 0;
+    l.max_valence = 1 << 30;
+    return l;
+}
+
+template <class Vertices, class Faces>
+constexpr void check_polyhedron_call() {
+    check_vertex_range<Vertices>();
+    check_face_range<Faces>();
+    check_surface_coordinate<vertex_coordinate_t<Vertices>>();
 }
 
 }  // namespace submoments::detail
