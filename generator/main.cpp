@@ -29,18 +29,15 @@ const char* usage =
     "       submoments-generate --surfaces DIR\n"
     "\n"
     "The first form writes the built-in schemes (all, or those named) and the registry\n"
-    "builtin.hpp; the second one scheme of your own: DIR/NAME.hpp declares the tag NS::NAME,\n"
+    "builtin.hpp; the second one scheme of your own: DIR/NAME.hpp declares the scheme NS::NAME,\n"
     "which every evaluator takes like a built-in one, and DIR/NAME_exact.hpp its exact table\n"
     "(for mpq_class points). --tensors also writes the paper's per-facet tensors (test data).\n"
     "Degrees 0 .. D (default: each built-in scheme's own maximum; 2 for your own); the exact\n"
     "table and the tensors only to E <= D (default: D, or a built-in scheme's own), since\n"
     "exact tables grow fast with the degree. Every degree is solved and verified exactly.\n"
-    "The third form writes the tables of the surface functions (include/submoments/tables/surfaces).
-"
-    "Weights and tensions are integers or fractions such as -1/16.
-"
-    "--help prints this text, --version the version.
-";
+    "The third form writes the tables of the surface functions (include/submoments/tables/surfaces).\n"
+    "Weights and tensions are integers or fractions such as -1/16.\n"
+    "--help prints this text, --version the version.\n";
 
 std::string family_names() {
     std::string names;
