@@ -35,17 +35,17 @@ void register_small(std::size_t n) {
             [n](benchmark::State& state) {
                 const auto& points = smooth_curve<T>(n);
                 for (auto _ : state) {
-                    auto r = submoments::mass_properties<Scheme>(points);
+                    auto r = submoments::mass_properties(Scheme{}, points);
                     benchmark::DoNotOptimize(r);
                 }
-                if (!submoments::mass_properties<Scheme>(points)) state.SkipWithError("not ok");
+                if (!submoments::mass_properties(Scheme{}, points)) state.SkipWithError("not ok");
                 state.counters["m"] = Scheme::support;
             });
         add(bench_name("moments", "scheme", Scheme::name.data(), "D", 0, "T", type_name<T>(), "n", n), n,
             [n](benchmark::State& state) {
                 const auto& points = smooth_curve<T>(n);
                 for (auto _ : state) {
-                    auto r = submoments::moments<Scheme, 0>(points);
+                    auto r = submoments::moments<0>(Scheme{}, points);
                     benchmark::DoNotOptimize(r);
                 }
                 state.counters["m"] = Scheme::support;

@@ -46,7 +46,7 @@ TEST_CASE("moments: a small curve's area equals the chunk kernels', every scheme
             const auto curve = test::translated(test::random_star(rng, n), offset + 0.3, -0.2 - offset);
             sm::for_each_scheme([&](auto tag) {
                 using S = decltype(tag);
-                const auto a = sm::area<S>(curve);
+                const auto a = sm::area(S{}, curve);
                 REQUIRE(a);
                 // the chunk kernels about the curve's first point: no cancellation either
                 const double expected = chunk_moments<S, 0>(curve, curve[0])[0];
@@ -61,16 +61,16 @@ TEST_CASE("moments: a small polygon's closed form equals the chunk kernels throu
     std::mt19937_64 rng(20260119);
     for (std::size_t n = 1; n <= 66; ++n) {
         const auto curve = test::translated(test::random_star(rng, n), 0.3, -0.2);
-        const auto m = sm::moments<sm::linear, 3>(curve);
+        const auto m = sm::moments<3>(sm::linear, curve);
         REQUIRE(m);
-        const auto expected = chunk_moments<sm::linear, 3>(curve, {0, 0});
+        const auto expected = chunk_moments<sm::linear_scheme, 3>(curve, {0, 0});
         for (int p = 0; p <= 3; ++p)
             for (int q = 0; p + q <= 3; ++q) {
                 CAPTURE(n, p, q, (*m)(p, q), expected[dt::moment_index(p, q)]);
                 CHECK(std::fabs((*m)(p, q) - expected[dt::moment_index(p, q)]) <= 1e-13 * 8);
             }
-        const auto c = sm::centroid<sm::linear>(curve);
-        const auto c_expected = chunk_moments<sm::linear, 1>(curve, {0, 0});
+        const auto c = sm::centroid(sm::linear, curve);
+        const auto c_expected = chunk_moments<sm::linear_scheme, 1>(curve, {0, 0});
         if (std::fabs(c_expected[0]) > 1e-6) {
             REQUIRE(c);
             CHECK((*c)[0] == Approx(c_expected[1] / c_expected[0]).margin(1e-13));
@@ -95,12 +95,12 @@ TEST_CASE("moments: a NaN or an infinity anywhere in a small curve is non_finite
                     sm::for_each_scheme([&](auto tag) {
                         using S = decltype(tag);
                         CAPTURE(S::name);
-                        CHECK(sm::area<S>(broken).status() == sm::status::non_finite_input);
-                        CHECK(sm::mass_properties<S>(broken).status() == sm::status::non_finite_input);
+                        CHECK(sm::area(S{}, broken).status() == sm::status::non_finite_input);
+                        CHECK(sm::mass_properties(S{}, broken).status() == sm::status::non_finite_input);
                     });
-                    CHECK(sm::moments<sm::linear, 1>(broken).status() == sm::status::non_finite_input);
-                    CHECK(sm::moments<sm::linear, 2>(broken).status() == sm::status::non_finite_input);
-                    CHECK(sm::moments<sm::linear, 3>(broken).status() == sm::status::non_finite_input);
+                    CHECK(sm::moments<1>(sm::linear, broken).status() == sm::status::non_finite_input);
+                    CHECK(sm::moments<2>(sm::linear, broken).status() == sm::status::non_finite_input);
+                    CHECK(sm::moments<3>(sm::linear, broken).status() == sm::status::non_finite_input);
                 }
     }
 }
