@@ -6,10 +6,16 @@ if(NOT TARGET submoments::rational)
 endif()
 
 # Everything but main, so that the tests can link the parser and the writers.
-add_library(submoments_cli_core STATIC arguments.cpp number.cpp points.cpp option_values.cpp output.cpp svg.cpp
-            output_file.cpp usage_text.cpp tension_samples.cpp family_figures.cpp trace_options.cpp trace.cpp trace_output.cpp
-            trace_svg.cpp trace_command.cpp edit_command.cpp edit_svg.cpp
-            obj_reader.cpp surface_command.cpp surface_svg.cpp)
+# By part: what every subcommand shares (reading points and options, printing, pictures), the
+# moments of curves (the command itself), trace, edit and surface.
+add_library(submoments_cli_core STATIC
+  common/arguments.cpp common/number.cpp common/points.cpp common/option_values.cpp common/output.cpp
+  common/output_file.cpp common/usage_text.cpp
+  moments/moments_command.cpp moments/svg.cpp
+  trace/tension_samples.cpp trace/family_figures.cpp trace/trace_options.cpp trace/trace.cpp
+  trace/trace_output.cpp trace/trace_svg.cpp trace/trace_command.cpp
+  edit/edit_command.cpp edit/edit_svg.cpp
+  surface/obj_reader.cpp surface/surface_command.cpp surface/surface_svg.cpp)
 target_include_directories(submoments_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the trace solves its tensions on every core
 target_link_libraries(submoments_cli_core PUBLIC submoments::rational Threads::Threads)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // argument_reader: how the command and its subcommands split their words into options, their
 // values and the point file.
-#include "arguments.hpp"
+#include "common/arguments.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // parse_edit_options: the options of `submoments edit`, their defaults and the one-line
 // messages for what does not fit.
-#include "edit_command.hpp"
+#include "edit/edit_command.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // parse_number reads integers, decimals and fractions exactly; to_double rounds once.
-#include "number.hpp"
+#include "common/number.hpp"
 
 #include "support/fp_traps.hpp"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // parse_option_number(s): --tension and --mask read numbers as the point files do, and their
 // messages name the option; the scheme and family names that --scheme takes.
-#include "option_values.hpp"
+#include "common/option_values.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // parse_points: the point-file format and its one-line error messages.
-#include "points.hpp"
+#include "common/points.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // sample_tensions: the tensions of a trace lie strictly inside its range, increase, and are
 // the simplest fractions near equally spaced points.
-#include "tension_samples.hpp"
+#include "trace/tension_samples.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // parse_trace_options: the options of `submoments trace`, the families' defaults (the paper's
 // figures) and the messages for what does not fit.
-#include "trace_options.hpp"
+#include "trace/trace_options.hpp"
 
 #include <catch2/catch.hpp>
 

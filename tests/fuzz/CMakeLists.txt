@@ -12,7 +12,7 @@ endif()
 set(SUBMOMENTS_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz test runs")
 
 set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-add_executable(fuzz_parse_points parse_points.cpp ${PROJECT_SOURCE_DIR}/cli/points.cpp ${PROJECT_SOURCE_DIR}/cli/number.cpp)
+add_executable(fuzz_parse_points parse_points.cpp ${PROJECT_SOURCE_DIR}/cli/common/points.cpp ${PROJECT_SOURCE_DIR}/cli/common/number.cpp)
 target_include_directories(fuzz_parse_points PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 add_executable(fuzz_evaluate evaluate.cpp)
 foreach(_target fuzz_parse_points fuzz_evaluate)

@@ -3,7 +3,7 @@
 // undefined behaviour (ASan, UBSan); a successful parse has points, one line number each, in
 // increasing order, and curves of at least one point each that hold them all; a failure has a
 // one-line message.
-#include "points.hpp"
+#include "common/points.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The command's OBJ reader (cli/obj_reader.hpp) and its one-line messages, and the command's
 // translation of the library's sentences into the file's numbering.
-#include "obj_reader.hpp"
-#include "surface_command.hpp"
+#include "surface/obj_reader.hpp"
+#include "surface/surface_command.hpp"
 
 #include <catch2/catch.hpp>
 

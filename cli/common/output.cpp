@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "output.hpp"
+#include "common/output.hpp"
 
 #include <charconv>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "trace.hpp"
+#include "trace/trace.hpp"
 
-#include "svg.hpp"
+#include "moments/svg.hpp"
 
 #include <submoments/custom.hpp>
 #include <submoments/rational.hpp>

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
-#include "trace_command.hpp"
+#include "trace/trace_command.hpp"
 
-#include "command_status.hpp"
-#include "number.hpp"
-#include "output_file.hpp"
-#include "points.hpp"
-#include "trace.hpp"
-#include "trace_options.hpp"
-#include "trace_output.hpp"
-#include "trace_svg.hpp"
-#include "tension_samples.hpp"
+#include "common/command_status.hpp"
+#include "common/number.hpp"
+#include "common/output_file.hpp"
+#include "common/points.hpp"
+#include "trace/trace.hpp"
+#include "trace/trace_options.hpp"
+#include "trace/trace_output.hpp"
+#include "trace/trace_svg.hpp"
+#include "trace/tension_samples.hpp"
 
 #include <submoments/tension_function.hpp>
 

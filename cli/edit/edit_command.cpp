@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include "edit_command.hpp"
+#include "edit/edit_command.hpp"
 
-#include "arguments.hpp"
-#include "command_status.hpp"
-#include "edit_svg.hpp"
-#include "number.hpp"
-#include "option_values.hpp"
-#include "output.hpp"
-#include "output_file.hpp"
-#include "points.hpp"
-#include "svg_basics.hpp"
-#include "usage_text.hpp"
+#include "common/arguments.hpp"
+#include "common/command_status.hpp"
+#include "edit/edit_svg.hpp"
+#include "common/number.hpp"
+#include "common/option_values.hpp"
+#include "common/output.hpp"
+#include "common/output_file.hpp"
+#include "common/points.hpp"
+#include "common/svg_basics.hpp"
+#include "common/usage_text.hpp"
 
 #include <submoments/submoments.hpp>
 

@@ -4,7 +4,7 @@
 // space or a comma; blank lines and lines starting with '#' are skipped. A line holding only
 // "---" separates one curve from the next.
 
-#include "number.hpp"
+#include "common/number.hpp"
 
 #include <gmpxx.h>
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "trace_options.hpp"
+#include "trace/trace_options.hpp"
 
-#include "arguments.hpp"
-#include "family_figures.hpp"
-#include "option_values.hpp"
-#include "points.hpp"
-#include "usage_text.hpp"
+#include "common/arguments.hpp"
+#include "trace/family_figures.hpp"
+#include "common/option_values.hpp"
+#include "common/points.hpp"
+#include "common/usage_text.hpp"
 
 #include <submoments/masks.hpp>
 

@@ -4,7 +4,7 @@
 // and central moments at the degree asked for, kept both as exact text (in --exact mode) and
 // as doubles, of the region bounded by one or several curves together.
 
-#include "number.hpp"
+#include "common/number.hpp"
 
 #include <submoments/custom.hpp>
 #include <submoments/rational.hpp>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "trace_output.hpp"
+#include "trace/trace_output.hpp"
 
-#include "output.hpp"
+#include "common/output.hpp"
 
 #include <algorithm>
 

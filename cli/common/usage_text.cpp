@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "usage_text.hpp"
+#include "common/usage_text.hpp"
 
 namespace submoments_cli {
 

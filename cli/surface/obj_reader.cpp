@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "obj_reader.hpp"
+#include "surface/obj_reader.hpp"
 
-#include "number.hpp"
-#include "points.hpp"
+#include "common/number.hpp"
+#include "common/points.hpp"
 
 #include <cstddef>
 #include <limits>

@@ -5,7 +5,7 @@
 // exactly for the exhibits in exact mode. The tensions are independent, so they are shared
 // among the machine's cores.
 
-#include "analysis.hpp"
+#include "moments/analysis.hpp"
 
 #include <gmpxx.h>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "output_file.hpp"
+#include "common/output_file.hpp"
 
-#include "command_status.hpp"
-#include "points.hpp"
+#include "common/command_status.hpp"
+#include "common/points.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "option_values.hpp"
+#include "common/option_values.hpp"
 
-#include "number.hpp"
-#include "points.hpp"
+#include "common/number.hpp"
+#include "common/points.hpp"
 
 #include <submoments/schemes.hpp>
 #include <submoments/masks.hpp>

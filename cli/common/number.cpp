@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "number.hpp"
+#include "common/number.hpp"
 
 #include <submoments/detail/exact/nearest_double.hpp>
 

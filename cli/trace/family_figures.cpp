@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "family_figures.hpp"
+#include "trace/family_figures.hpp"
 
 #include <array>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "trace_svg.hpp"
+#include "trace/trace_svg.hpp"
 
-#include "svg_basics.hpp"
+#include "common/svg_basics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 #pragma once
 // The two output formats: a readable table per scheme, or one JSON object per line.
 
-#include "analysis.hpp"
+#include "moments/analysis.hpp"
 
 #include <string>
 #include <vector>

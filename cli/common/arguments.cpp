@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "arguments.hpp"
+#include "common/arguments.hpp"
 
-#include "points.hpp"
+#include "common/points.hpp"
 
 namespace submoments_cli {
 

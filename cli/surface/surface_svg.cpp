@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "surface_svg.hpp"
+#include "surface/surface_svg.hpp"
 
-#include "svg_basics.hpp"
+#include "common/svg_basics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "svg.hpp"
+#include "moments/svg.hpp"
 
-#include "svg_basics.hpp"
+#include "common/svg_basics.hpp"
 
 #include <algorithm>
 #include <cmath>

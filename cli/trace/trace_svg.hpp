@@ -4,8 +4,8 @@
 // runs through the range, thick where the tension is valid, the exhibits marked on it and each
 // drawn as a small picture of its limit curve around the path, with a line to its mark.
 
-#include "trace.hpp"
-#include "trace_options.hpp"
+#include "trace/trace.hpp"
+#include "trace/trace_options.hpp"
 
 #include <array>
 #include <string>

@@ -4,8 +4,8 @@
 // bound together, the centroid, the principal axes and the ellipse of equal inertia, with a
 // caption.
 
-#include "analysis.hpp"
-#include "svg_basics.hpp"
+#include "moments/analysis.hpp"
+#include "common/svg_basics.hpp"
 
 #include <submoments/custom.hpp>
 #include <submoments/submoments.hpp>

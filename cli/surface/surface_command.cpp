@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include "surface_command.hpp"
+#include "surface/surface_command.hpp"
 
-#include "arguments.hpp"
-#include "command_status.hpp"
-#include "number.hpp"
-#include "obj_reader.hpp"
-#include "option_values.hpp"
-#include "output.hpp"
-#include "output_file.hpp"
-#include "points.hpp"
-#include "surface_svg.hpp"
-#include "usage_text.hpp"
+#include "common/arguments.hpp"
+#include "common/command_status.hpp"
+#include "common/number.hpp"
+#include "surface/obj_reader.hpp"
+#include "common/option_values.hpp"
+#include "common/output.hpp"
+#include "common/output_file.hpp"
+#include "common/points.hpp"
+#include "surface/surface_svg.hpp"
+#include "common/usage_text.hpp"
 
 #include <submoments/rational.hpp>
 #include <submoments/surface.hpp>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "points.hpp"
+#include "common/points.hpp"
 
-#include "number.hpp"
+#include "common/number.hpp"
 
 #include <cerrno>
 #include <cmath>

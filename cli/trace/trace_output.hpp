@@ -3,8 +3,8 @@
 // What `submoments trace` prints: per tension a row of a table or one JSON object per line;
 // with --symbolic, the moments as functions of the tension.
 
-#include "trace.hpp"
-#include "trace_options.hpp"
+#include "trace/trace.hpp"
+#include "trace/trace_options.hpp"
 
 #include <submoments/tension_function.hpp>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "tension_samples.hpp"
+#include "trace/tension_samples.hpp"
 
 namespace submoments_cli {
 
